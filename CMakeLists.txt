@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+project(gmpm CXX)
+
+foreach(_feature MPI P4EST TRILINOS HDF5)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR "gmpm needs deal.II configured with ${_feature}.")
+  endif()
+endforeach()
+
+# One library that the executable and every test link to.
+file(GLOB_RECURSE GMPM_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+file(GLOB_RECURSE GMPM_HEADERS CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/include/gmpm/*.h)
+add_library(gmpm_lib SHARED ${GMPM_SOURCES} ${GMPM_HEADERS})
+set_target_properties(gmpm_lib PROPERTIES OUTPUT_NAME gmpm)
+target_include_directories(gmpm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(gmpm_lib)
+
+add_executable(gmpm ${CMAKE_SOURCE_DIR}/source/main.cc)
+target_link_libraries(gmpm gmpm_lib)
+deal_ii_setup_target(gmpm)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,28 @@
+#ifndef gmpm_fields_footprints_h
+#define gmpm_fields_footprints_h
+
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/grid/background_grid.h>
+
+#include <memory>
+#include <vector>
+
+namespace gmpm
+{
+  /**
+   * Rebuild the footprints of the grains g with @p rebuild[g] (the same on
+   * every rank): @p occupied_cells[g] lists the locally owned active cells
+   * holding a point of grain g. Occupancy is sent to the ghost cells of
+   * neighbouring ranks so that the one-cell halo crosses rank boundaries.
+   * Collective.
+   */
+  template <int dim>
+  void
+  rebuild_footprints(
+    const BackgroundGrid<dim>                     &grid,
+    std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+    const std::vector<bool>                       &rebuild,
+    const std::vector<std::vector<unsigned int>>  &occupied_cells);
+} // namespace gmpm
+
+#endif

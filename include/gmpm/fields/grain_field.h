@@ -1,0 +1,173 @@
+#ifndef gmpm_fields_grain_field_h
+#define gmpm_fields_grain_field_h
+
+#include <gmpm/fields/grid_nodes.h>
+#include <gmpm/grid/background_grid.h>
+#include <gmpm/parameters/boundary.h>
+
+#include <deal.II/base/geometry_info.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/hp/fe_collection.h>
+
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <limits>
+#include <vector>
+
+namespace gmpm
+{
+  using namespace dealii;
+
+  /**
+   * The nodal fields of one grain g (Sections 2 and 3.4: each grain has its
+   * own velocity field): lumped mass m_gi (37), momentum m_gi v_gi and
+   * internal force, on a DoFHandler of its own with FE_Q(1)^dim on the
+   * grain's footprint and FE_Nothing elsewhere, so DoFs exist only where the
+   * grain is.
+   *
+   * The footprint is the set of locally owned cells that share a vertex
+   * with a cell holding a point of the grain (one cell of halo). It is
+   * rebuilt only when a point enters a cell outside it.
+   *
+   * Vector entries are addressed by local index (owned entries first, then
+   * ghosts); cell_dofs() gives, for a footprint cell, the local index of
+   * node k, component c at position k * dim + c. DoFs are numbered node by
+   * node, so the component of local index i is i % dim.
+   */
+  template <int dim>
+  class GrainField
+  {
+  public:
+    static constexpr unsigned int n_nodes =
+      GeometryInfo<dim>::vertices_per_cell;
+    static constexpr unsigned int dofs_per_cell = n_nodes * dim;
+
+    using Vector = LinearAlgebra::distributed::Vector<double>;
+
+    /** A DoF on a wall: local index and boundary id of the side. */
+    struct WallDof
+    {
+      unsigned int dof;
+      unsigned int side;
+    };
+
+    /** @p fe_collection holds FE_Q(1)^dim (index 0) and FE_Nothing (1). */
+    GrainField(const BackgroundGrid<dim>       &grid,
+               const hp::FECollection<dim>     &fe_collection,
+               const GridNodes<dim>            &grid_nodes,
+               const parameters::Boundary<dim> &boundary);
+
+    /** Whether the locally owned cell @p cell is in the footprint. */
+    bool
+    covers(const unsigned int active_cell_index) const;
+
+    /**
+     * Rebuild the footprint from @p occupied (one flag per active cell,
+     * valid on locally owned and ghost cells), then DoFs, vectors, cell
+     * tables and wall DoFs. Collective.
+     */
+    void
+    rebuild(const std::vector<bool> &occupied);
+
+    /** Local indices of the DoFs of a footprint cell (node-major). */
+    const unsigned int *
+    cell_dofs(const unsigned int active_cell_index) const;
+
+    /** Set mass, momentum and force to zero before a transfer. */
+    void
+    zero();
+
+    Vector &
+    mass();
+    const Vector &
+    mass() const;
+    Vector &
+    momentum();
+    const Vector &
+    momentum() const;
+    Vector &
+    force();
+    /** Grid velocity v_gi^0 = momentum / mass, Eq. (36) (lumped). */
+    Vector &
+    velocity();
+    const Vector &
+    velocity() const;
+    /** Momentum m_gi v_gi^1 at the end of the step, Eq. (47). */
+    Vector &
+    new_momentum();
+    /** Grid velocity v_gi^1 at the end of the step, Eq. (47). */
+    Vector &
+    new_velocity();
+    const Vector &
+    new_velocity() const;
+
+    /**
+     * Set @p v = @p p / mass on owned and ghost entries (zero where the
+     * mass is zero); @p p must have up-to-date ghosts.
+     */
+    void
+    velocity_from_momentum(const Vector &p, Vector &v) const;
+
+    const std::vector<WallDof> &
+    wall_dofs() const;
+
+    /**
+     * For each locally owned DoF of the grain (local index i), the local
+     * index of the same node and component in the grid-wide DoFHandler.
+     */
+    const std::vector<unsigned int> &
+    owned_to_grid() const;
+
+    types::global_dof_index
+    n_dofs() const;
+
+    /** Times the footprint was rebuilt. */
+    unsigned int
+    n_rebuilds() const;
+
+  private:
+    static constexpr unsigned int invalid =
+      std::numeric_limits<unsigned int>::max();
+
+    const BackgroundGrid<dim>       &grid;
+    const hp::FECollection<dim>     &fe_collection;
+    const GridNodes<dim>            &grid_nodes;
+    const parameters::Boundary<dim> &boundary;
+    DoFHandler<dim>                  dof_handler;
+
+    /** Per active cell: block in cell_dof_table, or invalid. */
+    std::vector<unsigned int> cell_block;
+    std::vector<unsigned int> cell_dof_table;
+    std::vector<WallDof>      walls;
+    std::vector<unsigned int> grid_index;
+
+    Vector       nodal_mass;
+    Vector       nodal_momentum;
+    Vector       nodal_force;
+    Vector       nodal_velocity;
+    Vector       nodal_new_momentum;
+    Vector       nodal_new_velocity;
+    unsigned int rebuild_count;
+  };
+
+
+  template <int dim>
+  inline bool
+  GrainField<dim>::covers(const unsigned int active_cell_index) const
+  {
+    return cell_block[active_cell_index] != invalid;
+  }
+
+
+  template <int dim>
+  inline const unsigned int *
+  GrainField<dim>::cell_dofs(const unsigned int active_cell_index) const
+  {
+    return cell_dof_table.data() +
+           cell_block[active_cell_index] * dofs_per_cell;
+  }
+} // namespace gmpm
+
+#endif

@@ -1,0 +1,43 @@
+#ifndef gmpm_integrators_explicit_leapfrog_h
+#define gmpm_integrators_explicit_leapfrog_h
+
+#include <gmpm/contact/walls.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <deal.II/base/tensor.h>
+
+namespace gmpm
+{
+  /**
+   * The explicit leapfrog step of Section 3.3, Eqs. (44)-(47), (42)-(43),
+   * starting from grid fields already transferred from the particles:
+   *
+   * 1. strain increment, volume and stress at the half step (44)-(46) from
+   *    the grid velocity v^0, and the internal force;
+   * 2. trial momentum m v~^1 = m v^0 + dt (f_int + m g), Eq. (47) with f = 0;
+   * 3. walls fix the normal approach, Eqs. (49)-(51) with phi = 1;
+   * 4. particles take the velocity increment (43) and move with v^1 (42).
+   */
+  template <int dim>
+  class ExplicitLeapfrog
+  {
+  public:
+    using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
+
+    ExplicitLeapfrog(ParticleGridTransfer<dim> &transfer,
+                     const Walls<dim>          &walls,
+                     const Tensor<1, dim>      &gravity);
+
+    /** Advance by @p dt; returns the number of wall nodes corrected. */
+    unsigned int
+    step(const double dt, Grains &grains);
+
+  private:
+    ParticleGridTransfer<dim> &transfer;
+    const Walls<dim>          &walls;
+    const Tensor<1, dim>       gravity;
+  };
+} // namespace gmpm
+
+#endif

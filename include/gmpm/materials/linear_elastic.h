@@ -1,0 +1,41 @@
+#ifndef gmpm_materials_linear_elastic_h
+#define gmpm_materials_linear_elastic_h
+
+#include <gmpm/materials/material_model.h>
+
+namespace gmpm
+{
+  /**
+   * Isotropic linear elasticity, T = lambda I x I + 2 mu II with the Lame
+   * constant lambda = K - 2 mu / 3. In 2D the strain is plane (e_zz = 0),
+   * so the in-plane P-wave modulus lambda + 2 mu = K + 4 mu / 3 is that of
+   * Eq. (121).
+   */
+  template <int dim>
+  class LinearElastic : public MaterialModel<dim>
+  {
+  public:
+    /** @p K bulk modulus (Pa), @p mu shear modulus (Pa), @p rho (kg/m^3). */
+    LinearElastic(const double K, const double mu, const double rho);
+
+    SymmetricTensor<2, dim>
+    updated_stress(const SymmetricTensor<2, dim> &stress,
+                   const SymmetricTensor<2, dim> &de) const override;
+
+    double
+    strain_energy_density(const SymmetricTensor<2, dim> &strain) const override;
+
+    double
+    density() const override;
+
+    double
+    wave_speed() const override;
+
+  private:
+    const double lambda;
+    const double mu;
+    const double rho;
+  };
+} // namespace gmpm
+
+#endif

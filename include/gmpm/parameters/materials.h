@@ -1,0 +1,62 @@
+#ifndef gmpm_parameters_materials_h
+#define gmpm_parameters_materials_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    using namespace dealii;
+
+    /** Constitutive models a material can use (materials/ module). */
+    enum class MaterialModel
+    {
+      linear_elastic
+    };
+
+    /** One subsection "Materials/Material N". */
+    struct Material
+    {
+      std::string   name;
+      MaterialModel model;
+      /** Mass density rho (kg/m^3). */
+      double density;
+      /** Bulk modulus K (Pa); the paper's "bulk modulus lambda", Eq. (121). */
+      double bulk_modulus;
+      /** Shear modulus mu (Pa). */
+      double shear_modulus;
+
+      static void
+      declare_parameters(ParameterHandler &prm);
+      /** @p path names the subsection in error messages. */
+      void
+      parse_parameters(ParameterHandler &prm, const std::string &path);
+
+      /** P-wave speed s = sqrt((K + 4/3 mu)/rho), Eq. (121) (m/s). */
+      double
+      wave_speed() const;
+    };
+
+    /** Subsection "Materials": a list of named materials. */
+    struct Materials
+    {
+      std::vector<Material> materials;
+
+      /** Declare "Number of materials" and @p n_materials subsections. */
+      static void
+      declare_parameters(ParameterHandler &prm, const unsigned int n_materials);
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      /** Index of the material called @p name; throws naming @p entry. */
+      unsigned int
+      index(const std::string &name, const std::string &entry) const;
+    };
+  } // namespace parameters
+} // namespace gmpm
+
+#endif

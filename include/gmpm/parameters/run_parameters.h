@@ -1,0 +1,68 @@
+#ifndef gmpm_parameters_run_parameters_h
+#define gmpm_parameters_run_parameters_h
+
+#include <gmpm/parameters/boundary.h>
+#include <gmpm/parameters/geometry.h>
+#include <gmpm/parameters/grains.h>
+#include <gmpm/parameters/materials.h>
+#include <gmpm/parameters/output.h>
+#include <gmpm/parameters/time_integration.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    using namespace dealii;
+
+    /** The counts that decide which subsections a file declares. */
+    struct FileLayout
+    {
+      unsigned int dimension;
+      unsigned int n_materials;
+      unsigned int n_grains;
+
+      /** First pass over @p filename: read only the counts. */
+      static FileLayout
+      read(const std::string &filename);
+    };
+
+    /** Every subsection of a run, parsed and cross-checked. */
+    template <int dim>
+    struct RunParameters
+    {
+      Geometry<dim>        geometry;
+      Materials            materials;
+      Grains<dim>          grains;
+      TimeIntegration<dim> time;
+      Boundary<dim>        boundary;
+      Output               output;
+      /** Material index of every grain. */
+      std::vector<unsigned int> grain_material;
+
+      /** Declare every entry of a file with @p layout's counts. */
+      static void
+      declare_parameters(ParameterHandler &prm, const FileLayout &layout);
+      void
+      parse_parameters(ParameterHandler &prm, const std::string &filename);
+
+      /** Declare, read strictly (unknown entries are errors), check. */
+      void
+      read(const std::string &filename);
+
+    private:
+      /** Checks that involve several subsections. */
+      void
+      check_consistency();
+    };
+
+    /** Print every parameter with default and documentation (dim = 2). */
+    void
+    print_parameters(std::ostream &out);
+  } // namespace parameters
+} // namespace gmpm
+
+#endif

@@ -1,0 +1,66 @@
+#ifndef gmpm_particles_material_points_h
+#define gmpm_particles_material_points_h
+
+#include <gmpm/grid/background_grid.h>
+#include <gmpm/parameters/grains.h>
+#include <gmpm/parameters/materials.h>
+#include <gmpm/particles/point_properties.h>
+
+#include <deal.II/particles/particle_handler.h>
+
+#include <vector>
+
+namespace gmpm
+{
+  using namespace dealii;
+
+  /**
+   * The material points of all grains (Section 3.1), kept in a deal.II
+   * Particles::ParticleHandler with the property layout of
+   * PointProperties. A particle is owned by the rank that owns its cell.
+   */
+  template <int dim>
+  class MaterialPoints
+  {
+  public:
+    explicit MaterialPoints(const BackgroundGrid<dim> &grid);
+
+    /**
+     * Seed every grain with the points of a regular k x k (x k) sub-grid of
+     * each cell that fall inside its shape; m_p = rho V_p with V_p the cell
+     * volume / k^dim, velocity the grain's, zero stress and strain.
+     */
+    void
+    seed(const parameters::Grains<dim>   &grains,
+         const parameters::Materials     &materials,
+         const std::vector<unsigned int> &grain_material);
+
+    /**
+     * After the locations changed: find the new cells and reference
+     * locations, hand particles to the ranks owning their cells, and drop
+     * those that left the domain through an open side.
+     */
+    void
+    sort_into_cells();
+
+    Particles::ParticleHandler<dim> &
+    handler();
+    const Particles::ParticleHandler<dim> &
+    handler() const;
+
+    /** Number of particles over all ranks. */
+    types::particle_index
+    n_global_points() const;
+
+    /** Particles that left the domain so far (over all ranks). */
+    types::particle_index
+    n_lost_points() const;
+
+  private:
+    const BackgroundGrid<dim>      &grid;
+    Particles::ParticleHandler<dim> particle_handler;
+    types::particle_index           n_lost_local;
+  };
+} // namespace gmpm
+
+#endif

@@ -1,0 +1,128 @@
+#ifndef gmpm_simulator_simulator_h
+#define gmpm_simulator_simulator_h
+
+#include <gmpm/contact/walls.h>
+#include <gmpm/diagnostics/energy.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/fields/grid_nodes.h>
+#include <gmpm/grid/background_grid.h>
+#include <gmpm/integrators/explicit_leapfrog.h>
+#include <gmpm/io/statistics_file.h>
+#include <gmpm/io/vtu_series.h>
+#include <gmpm/materials/material_model.h>
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/material_points.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/hp/fe_collection.h>
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+namespace gmpm
+{
+  /** What a finished run reports (used by tests and benchmarks). */
+  struct RunSummary
+  {
+    unsigned int n_steps;
+    double       end_time;
+    double       initial_energy;
+    double       final_energy;
+    /** max_n |E^n - E^0| / E^0 over the recorded steps. */
+    double max_relative_energy_change;
+    /** Wall seconds spent in the time loop. */
+    double             loop_seconds;
+    unsigned long long n_points;
+  };
+
+  /**
+   * One run: owns the grid, material points, per-grain fields and the
+   * integrator, and runs the time loop of Section 3.3 (every step starts
+   * from particle data: locate, particle -> grid, advance, grid ->
+   * particles), writing statistics and VTU frames.
+   */
+  template <int dim>
+  class Simulator
+  {
+  public:
+    /** Set up from checked parameters; writes nothing yet. */
+    Simulator(const parameters::RunParameters<dim> &parameters,
+              const MPI_Comm                        communicator);
+
+    /** initialize(), advance() until it returns false, finish(). */
+    RunSummary
+    run();
+
+    /**
+     * Create the output directory and files, transfer the initial state
+     * to the grid and record step 0.
+     */
+    void
+    initialize();
+
+    /** One time step with its statistics and output; false at the end. */
+    bool
+    advance();
+
+    /** Print and return the summary of the run. */
+    RunSummary
+    finish();
+
+    /** The material points (read-only), e.g. for tests. */
+    const MaterialPoints<dim> &
+    material_points() const;
+
+    /** Energies of the current state (collective). */
+    EnergyBalance<dim>
+    energy_balance() const;
+
+    /** Simulated time reached. */
+    double
+    current_time() const;
+
+  private:
+    double
+    time_step(const double max_strain_rate) const;
+    std::vector<double>
+    statistics_row(const unsigned int        step,
+                   const double              time,
+                   const double              dt,
+                   const EnergyBalance<dim> &energy,
+                   const unsigned int        n_wall_nodes) const;
+    void
+    write_frames(const double time);
+
+    const parameters::RunParameters<dim> &prm;
+    const MPI_Comm                        communicator;
+    ConditionalOStream                    pcout;
+    TimerOutput                           timer;
+
+    BackgroundGrid<dim>                              grid;
+    GridNodes<dim>                                   grid_nodes;
+    hp::FECollection<dim>                            grain_fe;
+    std::vector<std::unique_ptr<MaterialModel<dim>>> materials;
+    MaterialPoints<dim>                              points;
+    std::vector<std::unique_ptr<GrainField<dim>>>    grains;
+    ParticleGridTransfer<dim>                        transfer;
+    Walls<dim>                                       walls;
+    ExplicitLeapfrog<dim>                            integrator;
+
+    std::unique_ptr<StatisticsFile> statistics;
+    std::unique_ptr<VtuSeries>      particle_series;
+    std::unique_ptr<VtuSeries>      grid_series;
+
+    double                                time;
+    unsigned int                          step;
+    double                                next_output;
+    double                                initial_energy;
+    RunSummary                            summary;
+    std::chrono::steady_clock::time_point start;
+    std::chrono::steady_clock::time_point last_progress;
+  };
+} // namespace gmpm
+
+#endif

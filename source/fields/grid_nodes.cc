@@ -1,0 +1,100 @@
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/fields/grid_nodes.h>
+
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+
+namespace gmpm
+{
+  template <int dim>
+  GridNodes<dim>::GridNodes(const BackgroundGrid<dim> &grid)
+    : finite_element(FE_Q<dim>(1), dim)
+    , dofs(grid.triangulation())
+  {
+    dofs.distribute_dofs(finite_element);
+    IndexSet relevant;
+    DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+    total_mass.reinit(dofs.locally_owned_dofs(),
+                      relevant,
+                      grid.triangulation().get_communicator());
+    total_momentum.reinit(total_mass);
+  }
+
+
+  template <int dim>
+  const FESystem<dim> &
+  GridNodes<dim>::fe() const
+  {
+    return finite_element;
+  }
+
+
+  template <int dim>
+  const DoFHandler<dim> &
+  GridNodes<dim>::dof_handler() const
+  {
+    return dofs;
+  }
+
+
+  template <int dim>
+  const Utilities::MPI::Partitioner &
+  GridNodes<dim>::partitioner() const
+  {
+    return *total_mass.get_partitioner();
+  }
+
+
+  template <int dim>
+  void
+  GridNodes<dim>::sum_grains(
+    const std::vector<std::unique_ptr<GrainField<dim>>> &grains)
+  {
+    total_mass     = 0;
+    total_momentum = 0;
+    for (const auto &grain : grains)
+      {
+        const std::vector<unsigned int> &to_grid = grain->owned_to_grid();
+        const Vector                    &m       = grain->mass();
+        const Vector                    &p       = grain->momentum();
+        for (unsigned int i = 0; i < to_grid.size(); ++i)
+          {
+            total_mass.local_element(to_grid[i]) += m.local_element(i);
+            total_momentum.local_element(to_grid[i]) += p.local_element(i);
+          }
+      }
+    total_mass.compress(VectorOperation::add);
+    total_momentum.compress(VectorOperation::add);
+    total_mass.update_ghost_values();
+    total_momentum.update_ghost_values();
+  }
+
+
+  template <int dim>
+  const typename GridNodes<dim>::Vector &
+  GridNodes<dim>::mass() const
+  {
+    return total_mass;
+  }
+
+
+  template <int dim>
+  typename GridNodes<dim>::Vector
+  GridNodes<dim>::center_of_mass_velocity() const
+  {
+    Vector v(total_momentum);
+    for (unsigned int i = 0;
+         i < v.locally_owned_size() + v.get_partitioner()->n_ghost_indices();
+         ++i)
+      {
+        const double m     = total_mass.local_element(i);
+        v.local_element(i) = m > 0 ? total_momentum.local_element(i) / m : 0;
+      }
+    return v;
+  }
+
+
+  template class GridNodes<2>;
+  template class GridNodes<3>;
+} // namespace gmpm

@@ -1,0 +1,142 @@
+#include <gmpm/grid/background_grid.h>
+
+#include <deal.II/grid/grid_generator.h>
+
+#include <algorithm>
+
+namespace gmpm
+{
+  template <int dim>
+  BackgroundGrid<dim>::BackgroundGrid(const parameters::Geometry<dim> &geometry,
+                                      const MPI_Comm communicator)
+    : tria(communicator)
+    , lower(geometry.lower_corner)
+    , upper(geometry.upper_corner)
+    , h(geometry.cell_size())
+  {
+    unsigned int n_refinements = 0;
+    while (true)
+      {
+        bool divisible = true;
+        for (unsigned int d = 0; d < dim; ++d)
+          divisible =
+            divisible && geometry.n_cells[d] % (1u << (n_refinements + 1)) == 0;
+        if (!divisible)
+          break;
+        ++n_refinements;
+      }
+    std::vector<unsigned int> repetitions(dim);
+    for (unsigned int d = 0; d < dim; ++d)
+      repetitions[d] = geometry.n_cells[d] >> n_refinements;
+    GridGenerator::subdivided_hyper_rectangle(
+      tria, repetitions, lower, upper, true);
+    tria.refine_global(n_refinements);
+
+    cells.resize(tria.n_active_cells());
+    std::vector<std::vector<unsigned int>> cells_at_vertex(tria.n_vertices());
+    for (const auto &cell : tria.active_cell_iterators())
+      {
+        cells[cell->active_cell_index()] = cell;
+        if (!cell->is_artificial())
+          for (const unsigned int v : cell->vertex_indices())
+            cells_at_vertex[cell->vertex_index(v)].push_back(
+              cell->active_cell_index());
+      }
+    neighbourhood_start.assign(1, 0);
+    for (const auto &cell : cells)
+      {
+        std::vector<unsigned int> near;
+        if (!cell->is_artificial())
+          for (const unsigned int v : cell->vertex_indices())
+            for (const unsigned int c : cells_at_vertex[cell->vertex_index(v)])
+              near.push_back(c);
+        std::sort(near.begin(), near.end());
+        near.erase(std::unique(near.begin(), near.end()), near.end());
+        neighbourhood.insert(neighbourhood.end(), near.begin(), near.end());
+        neighbourhood_start.push_back(neighbourhood.size());
+      }
+  }
+
+
+  template <int dim>
+  const typename Triangulation<dim>::active_cell_iterator &
+  BackgroundGrid<dim>::cell(const unsigned int active_cell_index) const
+  {
+    return cells[active_cell_index];
+  }
+
+
+  template <int dim>
+  ArrayView<const unsigned int>
+  BackgroundGrid<dim>::vertex_neighbourhood(
+    const unsigned int active_cell_index) const
+  {
+    return make_array_view(neighbourhood.data() +
+                             neighbourhood_start[active_cell_index],
+                           neighbourhood.data() +
+                             neighbourhood_start[active_cell_index + 1]);
+  }
+
+
+  template <int dim>
+  const parallel::distributed::Triangulation<dim> &
+  BackgroundGrid<dim>::triangulation() const
+  {
+    return tria;
+  }
+
+
+  template <int dim>
+  parallel::distributed::Triangulation<dim> &
+  BackgroundGrid<dim>::triangulation()
+  {
+    return tria;
+  }
+
+
+  template <int dim>
+  const Mapping<dim> &
+  BackgroundGrid<dim>::mapping() const
+  {
+    return cartesian_mapping;
+  }
+
+
+  template <int dim>
+  const Tensor<1, dim> &
+  BackgroundGrid<dim>::cell_size() const
+  {
+    return h;
+  }
+
+
+  template <int dim>
+  double
+  BackgroundGrid<dim>::cell_volume() const
+  {
+    double v = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      v *= h[d];
+    return v;
+  }
+
+
+  template <int dim>
+  const Point<dim> &
+  BackgroundGrid<dim>::lower_corner() const
+  {
+    return lower;
+  }
+
+
+  template <int dim>
+  const Point<dim> &
+  BackgroundGrid<dim>::upper_corner() const
+  {
+    return upper;
+  }
+
+
+  template class BackgroundGrid<2>;
+  template class BackgroundGrid<3>;
+} // namespace gmpm

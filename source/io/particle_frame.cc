@@ -1,0 +1,111 @@
+#include <gmpm/io/particle_frame.h>
+
+#include <cmath>
+
+namespace gmpm
+{
+  namespace
+  {
+    template <int dim>
+    std::vector<std::string>
+    stress_names()
+    {
+      const char              *axis[] = {"x", "y", "z"};
+      std::vector<std::string> names(
+        SymmetricTensor<2, dim>::n_independent_components);
+      for (unsigned int k = 0; k < names.size(); ++k)
+        {
+          const TableIndices<2> ij =
+            SymmetricTensor<2, dim>::unrolled_to_component_indices(k);
+          names[k] = std::string("stress_") + axis[ij[0]] + axis[ij[1]];
+        }
+      return names;
+    }
+  } // namespace
+
+
+  template <int dim>
+  double
+  principal_stress_difference(const SymmetricTensor<2, dim> &stress)
+  {
+    const double half_difference = 0.5 * (stress[0][0] - stress[1][1]);
+    return 2 * std::sqrt(half_difference * half_difference +
+                         stress[0][1] * stress[0][1]);
+  }
+
+
+  template <int dim>
+  ParticleFrame<dim>::ParticleFrame(const MaterialPoints<dim> &points)
+  {
+    using PP                  = PointProperties<dim>;
+    const unsigned int n_data = 1 + dim + PP::n_sym + 3;
+    patches.reserve(points.handler().n_locally_owned_particles());
+    for (const auto &particle : points.handler())
+      {
+        DataOutBase::Patch<0, dim> patch;
+        patch.vertices[0] = particle.get_location();
+        patch.patch_index = patches.size();
+        patch.data.reinit(n_data, 1);
+        const double *q    = particle.get_properties().data();
+        unsigned int  r    = 0;
+        patch.data(r++, 0) = q[PP::grain];
+        for (unsigned int d = 0; d < dim; ++d)
+          patch.data(r++, 0) = q[PP::velocity + d];
+        for (unsigned int k = 0; k < PP::n_sym; ++k)
+          patch.data(r++, 0) = q[PP::stress + k];
+        patch.data(r++, 0) =
+          principal_stress_difference(PP::get_tensor(q, PP::stress));
+        patch.data(r++, 0) = q[PP::volume];
+        patch.data(r++, 0) = q[PP::mass];
+        patches.push_back(std::move(patch));
+      }
+  }
+
+
+  template <int dim>
+  const std::vector<DataOutBase::Patch<0, dim>> &
+  ParticleFrame<dim>::get_patches() const
+  {
+    return patches;
+  }
+
+
+  template <int dim>
+  std::vector<std::string>
+  ParticleFrame<dim>::get_dataset_names() const
+  {
+    std::vector<std::string> names = {"grain"};
+    for (unsigned int d = 0; d < dim; ++d)
+      names.emplace_back("velocity");
+    for (const std::string &s : stress_names<dim>())
+      names.push_back(s);
+    names.emplace_back("principal_stress_difference");
+    names.emplace_back("volume");
+    names.emplace_back("mass");
+    return names;
+  }
+
+
+  template <int dim>
+  std::vector<
+    std::tuple<unsigned int,
+               unsigned int,
+               std::string,
+               DataComponentInterpretation::DataComponentInterpretation>>
+  ParticleFrame<dim>::get_nonscalar_data_ranges() const
+  {
+    return {std::make_tuple(
+      1,
+      dim,
+      std::string("velocity"),
+      DataComponentInterpretation::component_is_part_of_vector)};
+  }
+
+
+  template class ParticleFrame<2>;
+  template class ParticleFrame<3>;
+  template double
+  principal_stress_difference<2>(const SymmetricTensor<2, 2> &);
+  template double
+  principal_stress_difference<3>(const SymmetricTensor<2, 3> &);
+} // namespace gmpm

@@ -1,0 +1,83 @@
+#include <gmpm/io/vtu_series.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace gmpm
+{
+  VtuSeries::VtuSeries(const std::string &directory,
+                       const std::string &name,
+                       const MPI_Comm     communicator)
+    : directory(directory)
+    , name(name)
+    , communicator(communicator)
+  {}
+
+
+  template <int dim, int spacedim>
+  void
+  VtuSeries::write_frame(const DataOutInterface<dim, spacedim> &data,
+                         const double                           time)
+  {
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
+    const unsigned int rank    = Utilities::MPI::this_mpi_process(communicator);
+    const std::string  stem =
+      name + "-" + Utilities::int_to_string(frames.size(), 5);
+
+    std::string record;
+    if (n_ranks == 1)
+      {
+        record = stem + ".vtu";
+        std::ofstream out(directory + "/" + record);
+        data.write_vtu(out);
+        AssertThrow(out.good(),
+                    ExcMessage("Cannot write <" + directory + "/" + record +
+                               ">."));
+      }
+    else
+      {
+        const std::string piece =
+          stem + "." + Utilities::int_to_string(rank, 4) + ".vtu";
+        std::ofstream out(directory + "/" + piece);
+        data.write_vtu(out);
+        AssertThrow(out.good(),
+                    ExcMessage("Cannot write <" + directory + "/" + piece +
+                               ">."));
+        record = stem + ".pvtu";
+        if (rank == 0)
+          {
+            std::vector<std::string> pieces;
+            for (unsigned int r = 0; r < n_ranks; ++r)
+              pieces.push_back(stem + "." + Utilities::int_to_string(r, 4) +
+                               ".vtu");
+            std::ofstream pvtu(directory + "/" + record);
+            data.write_pvtu_record(pvtu, pieces);
+          }
+      }
+
+    frames.emplace_back(time, record);
+    if (rank == 0)
+      {
+        const std::string pvd = directory + "/" + name + ".pvd";
+        {
+          std::ofstream out(pvd + ".tmp");
+          DataOutBase::write_pvd_record(out, frames);
+          AssertThrow(out.good(), ExcMessage("Cannot write <" + pvd + ">."));
+        }
+        std::rename((pvd + ".tmp").c_str(), pvd.c_str());
+      }
+  }
+
+
+  template void
+  VtuSeries::write_frame<0, 2>(const DataOutInterface<0, 2> &, const double);
+  template void
+  VtuSeries::write_frame<0, 3>(const DataOutInterface<0, 3> &, const double);
+  template void
+  VtuSeries::write_frame<2, 2>(const DataOutInterface<2, 2> &, const double);
+  template void
+  VtuSeries::write_frame<3, 3>(const DataOutInterface<3, 3> &, const double);
+} // namespace gmpm

@@ -1,0 +1,58 @@
+#include <gmpm/materials/linear_elastic.h>
+
+#include <cmath>
+
+namespace gmpm
+{
+  template <int dim>
+  LinearElastic<dim>::LinearElastic(const double K,
+                                    const double mu,
+                                    const double rho)
+    : lambda(K - 2. / 3. * mu)
+    , mu(mu)
+    , rho(rho)
+  {}
+
+
+  template <int dim>
+  SymmetricTensor<2, dim>
+  LinearElastic<dim>::updated_stress(const SymmetricTensor<2, dim> &stress,
+                                     const SymmetricTensor<2, dim> &de) const
+  {
+    // Eq. (40)/(45): sigma^1 = sigma^0 + T : de.
+    return stress + lambda * trace(de) * unit_symmetric_tensor<dim>() +
+           2 * mu * de;
+  }
+
+
+  template <int dim>
+  double
+  LinearElastic<dim>::strain_energy_density(
+    const SymmetricTensor<2, dim> &strain) const
+  {
+    // Eq. (78): (1/2) e : T : e.
+    const double tr = trace(strain);
+    return 0.5 * lambda * tr * tr + mu * (strain * strain);
+  }
+
+
+  template <int dim>
+  double
+  LinearElastic<dim>::density() const
+  {
+    return rho;
+  }
+
+
+  template <int dim>
+  double
+  LinearElastic<dim>::wave_speed() const
+  {
+    // Eq. (121).
+    return std::sqrt((lambda + 2 * mu) / rho);
+  }
+
+
+  template class LinearElastic<2>;
+  template class LinearElastic<3>;
+} // namespace gmpm

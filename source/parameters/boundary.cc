@@ -1,0 +1,56 @@
+#include <gmpm/parameters/boundary.h>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    template <int dim>
+    std::string
+    Boundary<dim>::side_name(const unsigned int side)
+    {
+      static const char *names[] = {
+        "Left", "Right", "Bottom", "Top", "Front", "Back"};
+      return names[side];
+    }
+
+
+    template <int dim>
+    void
+    Boundary<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Boundary");
+      {
+        for (unsigned int side = 0; side < 2 * dim; ++side)
+          prm.declare_entry(side_name(side),
+                            "wall",
+                            Patterns::Selection("wall|open"),
+                            "Side " + side_name(side) +
+                              " (normal along coordinate " +
+                              std::to_string(side / 2) +
+                              "): wall = rigid frictionless wall at rest "
+                              "(contact with the wall, Eqs. (49)-(51)); open "
+                              "= material crossing it leaves the run.");
+      }
+      prm.leave_subsection();
+    }
+
+
+    template <int dim>
+    void
+    Boundary<dim>::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Boundary");
+      {
+        for (unsigned int side = 0; side < 2 * dim; ++side)
+          sides[side] = prm.get(side_name(side)) == "wall" ?
+                          BoundaryType::wall :
+                          BoundaryType::open;
+      }
+      prm.leave_subsection();
+    }
+
+
+    template struct Boundary<2>;
+    template struct Boundary<3>;
+  } // namespace parameters
+} // namespace gmpm

@@ -1,0 +1,87 @@
+#include <gmpm/parameters/output.h>
+#include <gmpm/parameters/pattern_tools.h>
+
+#include <filesystem>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    void
+    Output::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      {
+        prm.declare_entry("Directory",
+                          "",
+                          Patterns::Anything(),
+                          "Directory the run writes to; empty means "
+                          "output/<name of the .prm file without .prm>.");
+        prm.declare_entry("Output interval",
+                          "0",
+                          Patterns::Double(0),
+                          "Simulated time between VTU frames (s); the "
+                          "initial and final states are always written. 0 "
+                          "writes no VTU files.");
+        prm.declare_entry("Write particles",
+                          "true",
+                          Patterns::Bool(),
+                          "Write particles-NNNNN.vtu (.pvtu) frames and "
+                          "particles.pvd.");
+        prm.declare_entry("Write grid",
+                          "true",
+                          Patterns::Bool(),
+                          "Write grid-NNNNN.vtu (.pvtu) frames with nodal "
+                          "mass and centre-of-mass velocity, and grid.pvd.");
+        prm.declare_entry("Statistics file",
+                          "statistics",
+                          Patterns::Anything(),
+                          "Name of the statistics table (one row per "
+                          "statistics step, columns documented in its "
+                          "header) inside the output directory.");
+        prm.declare_entry("Statistics interval",
+                          "1",
+                          Patterns::Integer(1),
+                          "Write a statistics row every this many steps "
+                          "(and always the first and last).");
+        prm.declare_entry("Statistics precision",
+                          "10",
+                          Patterns::Integer(3, 17),
+                          "Significant digits of the statistics values.");
+        prm.declare_entry("Progress interval",
+                          "5",
+                          Patterns::Double(0),
+                          "Wall-clock seconds between progress lines on the "
+                          "terminal; 0 prints none.");
+      }
+      prm.leave_subsection();
+    }
+
+
+    void
+    Output::parse_parameters(ParameterHandler  &prm,
+                             const std::string &parameter_file)
+    {
+      prm.enter_subsection("Output");
+      {
+        directory = prm.get("Directory");
+        if (directory.empty())
+          directory =
+            "output/" + std::filesystem::path(parameter_file).stem().string();
+        output_interval = prm.get_double("Output interval");
+        write_particles = prm.get_bool("Write particles");
+        write_grid      = prm.get_bool("Write grid");
+        statistics_file = prm.get("Statistics file");
+        require(!statistics_file.empty() &&
+                  statistics_file.find('/') == std::string::npos,
+                "Output/Statistics file",
+                statistics_file,
+                "must be a plain file name.");
+        statistics_interval  = prm.get_integer("Statistics interval");
+        statistics_precision = prm.get_integer("Statistics precision");
+        progress_interval    = prm.get_double("Progress interval");
+      }
+      prm.leave_subsection();
+    }
+  } // namespace parameters
+} // namespace gmpm

@@ -1,0 +1,96 @@
+#include <gmpm/parameters/pattern_tools.h>
+#include <gmpm/parameters/time_integration.h>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    template <int dim>
+    void
+    TimeIntegration<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Time integration");
+      {
+        prm.declare_entry("Integrator",
+                          "explicit",
+                          Patterns::Selection("explicit"),
+                          "Time integrator: explicit = the leapfrog scheme "
+                          "of Eqs. (44)-(47).");
+        prm.declare_entry("End time",
+                          "1",
+                          Patterns::Double(),
+                          "Simulated time at which the run stops (s), > 0.");
+        prm.declare_entry("Maximum number of steps",
+                          "0",
+                          Patterns::Integer(0),
+                          "Stop after this many steps even if the end time "
+                          "is not reached; 0 means no limit.");
+        prm.declare_entry("Time step control",
+                          "CFL",
+                          Patterns::Selection("CFL|fixed"),
+                          "CFL: dt = min(alpha dx / s, eps_max / (de/dt)_max) "
+                          "each step, Eqs. (120)-(123); fixed: dt = 'Time "
+                          "step'.");
+        prm.declare_entry("CFL number",
+                          "0.25",
+                          Patterns::Double(),
+                          "alpha in Eq. (122) (-), 0 < alpha <= 1.");
+        prm.declare_entry("Maximum strain increment",
+                          "0.01",
+                          Patterns::Double(),
+                          "Largest strain increment allowed in one step "
+                          "(-), Eqs. (119) and (123); > 0.");
+        prm.declare_entry("Time step",
+                          "1e-3",
+                          Patterns::Double(),
+                          "Time step with fixed control (s), > 0.");
+        prm.declare_entry("Gravity",
+                          zero_vector_text<dim>(),
+                          vector_pattern<dim>(),
+                          "Body force per unit mass (m/s^2).");
+      }
+      prm.leave_subsection();
+    }
+
+
+    template <int dim>
+    void
+    TimeIntegration<dim>::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Time integration");
+      {
+        integrator = Integrator::explicit_leapfrog;
+        end_time   = prm.get_double("End time");
+        require(end_time > 0,
+                "Time integration/End time",
+                prm.get("End time"),
+                "the end time must be > 0 s.");
+        max_steps         = prm.get_integer("Maximum number of steps");
+        time_step_control = prm.get("Time step control") == "CFL" ?
+                              TimeStepControl::cfl :
+                              TimeStepControl::fixed;
+        cfl_number        = prm.get_double("CFL number");
+        require(cfl_number > 0 && cfl_number <= 1,
+                "Time integration/CFL number",
+                prm.get("CFL number"),
+                "alpha must satisfy 0 < alpha <= 1.");
+        max_strain_increment = prm.get_double("Maximum strain increment");
+        require(max_strain_increment > 0,
+                "Time integration/Maximum strain increment",
+                prm.get("Maximum strain increment"),
+                "must be > 0.");
+        fixed_time_step = prm.get_double("Time step");
+        require(fixed_time_step > 0,
+                "Time integration/Time step",
+                prm.get("Time step"),
+                "the time step must be > 0 s.");
+        gravity = get_vector<dim>(prm, "Gravity");
+      }
+      prm.leave_subsection();
+    }
+
+
+    template struct TimeIntegration<2>;
+    template struct TimeIntegration<3>;
+  } // namespace parameters
+} // namespace gmpm

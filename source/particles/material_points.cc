@@ -1,0 +1,146 @@
+#include <gmpm/particles/material_points.h>
+
+#include <deal.II/base/mpi.h>
+
+namespace gmpm
+{
+  template <int dim>
+  MaterialPoints<dim>::MaterialPoints(const BackgroundGrid<dim> &grid)
+    : grid(grid)
+    , particle_handler(grid.triangulation(),
+                       grid.mapping(),
+                       PointProperties<dim>::n_properties)
+    , n_lost_local(0)
+  {
+    particle_handler.signals.particle_lost.connect(
+      [this](const typename Particles::ParticleIterator<dim> &,
+             const typename Triangulation<dim>::active_cell_iterator &) {
+        ++n_lost_local;
+      });
+  }
+
+
+  template <int dim>
+  void
+  MaterialPoints<dim>::seed(const parameters::Grains<dim>   &grains,
+                            const parameters::Materials     &materials,
+                            const std::vector<unsigned int> &grain_material)
+  {
+    using PP                   = PointProperties<dim>;
+    const unsigned int   k     = grains.points_per_cell;
+    const Tensor<1, dim> h     = grid.cell_size();
+    unsigned int         n_sub = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      n_sub *= k;
+    const double point_volume = grid.cell_volume() / n_sub;
+
+    // Reference locations of the k^dim sub-grid points of a cell.
+    std::vector<Point<dim>> sub_points(n_sub);
+    for (unsigned int s = 0; s < n_sub; ++s)
+      {
+        unsigned int rest = s;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            sub_points[s][d] = (rest % k + 0.5) / k;
+            rest /= k;
+          }
+      }
+
+    struct Seed
+    {
+      Point<dim>                                        location;
+      Point<dim>                                        reference;
+      unsigned int                                      grain;
+      typename Triangulation<dim>::active_cell_iterator cell;
+    };
+    std::vector<Seed> seeds;
+    for (const auto &cell : grid.triangulation().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const Point<dim> corner = cell->vertex(0);
+          for (const Point<dim> &ref : sub_points)
+            {
+              Point<dim> x = corner;
+              for (unsigned int d = 0; d < dim; ++d)
+                x[d] += ref[d] * h[d];
+              for (unsigned int g = 0; g < grains.grains.size(); ++g)
+                if (grains.grains[g].contains(x))
+                  {
+                    seeds.push_back({x, ref, g, cell});
+                    break;
+                  }
+            }
+        }
+
+    const types::particle_index n_local = seeds.size();
+    const MPI_Comm              comm = grid.triangulation().get_communicator();
+    const std::vector<types::particle_index> counts =
+      Utilities::MPI::all_gather(comm, n_local);
+    types::particle_index first = 0;
+    for (unsigned int r = 0; r < Utilities::MPI::this_mpi_process(comm); ++r)
+      first += counts[r];
+
+    particle_handler.reserve(seeds.size());
+    for (types::particle_index i = 0; i < n_local; ++i)
+      {
+        const Seed              &s = seeds[i];
+        Particles::Particle<dim> particle(s.location, s.reference, first + i);
+        auto    it = particle_handler.insert_particle(particle, s.cell);
+        double *p  = it->get_properties().data();
+        const parameters::Material &material =
+          materials.materials[grain_material[s.grain]];
+        p[PP::grain]  = s.grain;
+        p[PP::mass]   = material.density * point_volume;
+        p[PP::volume] = point_volume;
+        PP::set_velocity(p, grains.grains[s.grain].velocity);
+        for (unsigned int c = 0; c < 2 * PP::n_sym; ++c)
+          p[PP::stress + c] = 0;
+      }
+    particle_handler.update_cached_numbers();
+  }
+
+
+  template <int dim>
+  void
+  MaterialPoints<dim>::sort_into_cells()
+  {
+    particle_handler.sort_particles_into_subdomains_and_cells();
+  }
+
+
+  template <int dim>
+  Particles::ParticleHandler<dim> &
+  MaterialPoints<dim>::handler()
+  {
+    return particle_handler;
+  }
+
+
+  template <int dim>
+  const Particles::ParticleHandler<dim> &
+  MaterialPoints<dim>::handler() const
+  {
+    return particle_handler;
+  }
+
+
+  template <int dim>
+  types::particle_index
+  MaterialPoints<dim>::n_global_points() const
+  {
+    return particle_handler.n_global_particles();
+  }
+
+
+  template <int dim>
+  types::particle_index
+  MaterialPoints<dim>::n_lost_points() const
+  {
+    return Utilities::MPI::sum(n_lost_local,
+                               grid.triangulation().get_communicator());
+  }
+
+
+  template class MaterialPoints<2>;
+  template class MaterialPoints<3>;
+} // namespace gmpm

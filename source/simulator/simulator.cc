@@ -1,0 +1,334 @@
+#include <gmpm/io/grid_frame.h>
+#include <gmpm/io/particle_frame.h>
+#include <gmpm/parameters/pattern_tools.h>
+#include <gmpm/simulator/simulator.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/fe/fe_nothing.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+
+namespace gmpm
+{
+  namespace
+  {
+    template <int dim>
+    std::vector<std::unique_ptr<MaterialModel<dim>>>
+    create_materials(const parameters::Materials &materials)
+    {
+      std::vector<std::unique_ptr<MaterialModel<dim>>> models;
+      for (const auto &m : materials.materials)
+        models.push_back(create_material_model<dim>(m));
+      return models;
+    }
+
+
+    std::vector<StatisticsFile::Column>
+    statistics_columns(const unsigned int dim)
+    {
+      std::vector<StatisticsFile::Column> columns = {
+        {"step", "time step number n"},
+        {"time", "simulated time t^n (s)"},
+        {"dt", "time step that led to this row (s); 0 in the first row"},
+        {"particle_kinetic_energy",
+         "k = sum_p m_p v_p^2 / 2, Eq. (28) (J; J/m in 2D)"},
+        {"grid_kinetic_energy",
+         "K = sum_gi m_gi v_gi^2 / 2, lumped grid mass, K <= k (J; J/m)"},
+        {"strain_energy", "s = sum_p V_p e_p : T : e_p / 2, Eq. (78) (J; J/m)"},
+        {"total_energy", "E = k + s (J; J/m)"},
+        {"relative_energy_change", "(E - E^0) / E^0 (-)"}};
+      const char *axis[] = {"x", "y", "z"};
+      for (unsigned int d = 0; d < dim; ++d)
+        columns.push_back(
+          {std::string("momentum_") + axis[d],
+           std::string("sum_p m_p v_p,") + axis[d] + " (kg m/s; kg/s in 2D)"});
+      columns.push_back({"n_points", "number of material points"});
+      columns.push_back(
+        {"wall_nodes",
+         "grain nodes whose approach to a wall was removed in the step "
+         "leading to this row, Eq. (51)"});
+      return columns;
+    }
+  } // namespace
+
+
+  template <int dim>
+  Simulator<dim>::Simulator(const parameters::RunParameters<dim> &parameters,
+                            const MPI_Comm                        communicator)
+    : prm(parameters)
+    , communicator(communicator)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
+    , timer(communicator, pcout, TimerOutput::summary, TimerOutput::wall_times)
+    , grid(parameters.geometry, communicator)
+    , grid_nodes(grid)
+    , materials(create_materials<dim>(parameters.materials))
+    , points(grid)
+    , transfer(grid, points, materials, parameters.grain_material)
+    , integrator(transfer, walls, parameters.time.gravity)
+  {
+    grain_fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
+    grain_fe.push_back(FE_Nothing<dim>(dim));
+    for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
+      grains.push_back(std::make_unique<GrainField<dim>>(
+        grid, grain_fe, grid_nodes, prm.boundary));
+
+    points.seed(prm.grains, prm.materials, prm.grain_material);
+
+    std::vector<unsigned long long> per_grain(grains.size(), 0);
+    for (const auto &particle : points.handler())
+      ++per_grain[static_cast<unsigned int>(
+        particle.get_properties()[PointProperties<dim>::grain])];
+    Utilities::MPI::sum(per_grain, communicator, per_grain);
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      parameters::require(per_grain[g] > 0,
+                          "Grains/Grain " + std::to_string(g + 1),
+                          prm.grains.grains[g].describe(),
+                          "no seed point of the k x k sub-grid falls inside "
+                          "the grain; make it larger or raise 'Points per "
+                          "cell'.");
+  }
+
+
+  template <int dim>
+  double
+  Simulator<dim>::time_step(const double max_strain_rate) const
+  {
+    if (prm.time.time_step_control == parameters::TimeStepControl::fixed)
+      return prm.time.fixed_time_step;
+    double dx = std::numeric_limits<double>::max();
+    for (unsigned int d = 0; d < dim; ++d)
+      dx = std::min(dx, grid.cell_size()[d]);
+    double s = 0;
+    for (const auto &m : materials)
+      s = std::max(s, m->wave_speed());
+    double dt = prm.time.cfl_number * dx / s; // Eq. (122)
+    if (max_strain_rate > 0)                  // Eq. (123)
+      dt = std::min(dt, prm.time.max_strain_increment / max_strain_rate);
+    return dt;
+  }
+
+
+  template <int dim>
+  std::vector<double>
+  Simulator<dim>::statistics_row(const unsigned int        step,
+                                 const double              time,
+                                 const double              dt,
+                                 const EnergyBalance<dim> &energy,
+                                 const unsigned int        n_wall_nodes) const
+  {
+    const double        E   = energy.total();
+    std::vector<double> row = {double(step),
+                               time,
+                               dt,
+                               energy.particle_kinetic,
+                               energy.grid_kinetic,
+                               energy.strain,
+                               E,
+                               initial_energy > 0 ?
+                                 (E - initial_energy) / initial_energy :
+                                 0.};
+    for (unsigned int d = 0; d < dim; ++d)
+      row.push_back(energy.momentum[d]);
+    row.push_back(double(energy.n_points));
+    row.push_back(double(n_wall_nodes));
+    return row;
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::write_frames(const double time)
+  {
+    if (particle_series)
+      particle_series->write_frame(ParticleFrame<dim>(points), time);
+    if (grid_series)
+      {
+        grid_nodes.sum_grains(grains);
+        write_grid_frame(grid_nodes, *grid_series, time);
+      }
+  }
+
+
+  template <int dim>
+  RunSummary
+  Simulator<dim>::run()
+  {
+    initialize();
+    while (advance())
+      ;
+    return finish();
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::initialize()
+  {
+    const std::string &dir = prm.output.directory;
+    if (Utilities::MPI::this_mpi_process(communicator) == 0)
+      std::filesystem::create_directories(dir);
+    MPI_Barrier(communicator);
+
+    statistics =
+      std::make_unique<StatisticsFile>(dir + "/" + prm.output.statistics_file,
+                                       statistics_columns(dim),
+                                       prm.output.statistics_precision,
+                                       communicator);
+    const bool vtu = prm.output.output_interval > 0;
+    if (vtu && prm.output.write_particles)
+      particle_series =
+        std::make_unique<VtuSeries>(dir, "particles", communicator);
+    if (vtu && prm.output.write_grid)
+      grid_series = std::make_unique<VtuSeries>(dir, "grid", communicator);
+
+    pcout << "gmpm: " << dim << "D, "
+          << grid.triangulation().n_global_active_cells() << " cells, "
+          << grains.size() << " grain(s), " << points.n_global_points()
+          << " material points, "
+          << Utilities::MPI::n_mpi_processes(communicator)
+          << " MPI rank(s); writing to " << dir << std::endl;
+
+    start         = std::chrono::steady_clock::now();
+    last_progress = start;
+    {
+      TimerOutput::Scope t(timer, "locate and particles to grid");
+      transfer.locate(grains);
+      transfer.particles_to_grid(grains);
+    }
+    const EnergyBalance<dim> initial = energy_balance();
+    initial_energy                   = initial.total();
+    statistics->write_row(statistics_row(0, 0., 0., initial, 0));
+    if (vtu)
+      {
+        TimerOutput::Scope t(timer, "output");
+        write_frames(0.);
+      }
+    summary = RunSummary{
+      0, 0., initial_energy, initial_energy, 0., 0., initial.n_points};
+    time        = 0;
+    step        = 0;
+    next_output = prm.output.output_interval;
+  }
+
+
+  template <int dim>
+  bool
+  Simulator<dim>::advance()
+  {
+    const double end_time = prm.time.end_time;
+    const double time_eps = 1e-12 * end_time;
+
+    double dt;
+    {
+      TimerOutput::Scope t(timer, "strain rates and time step");
+      dt = time_step(transfer.compute_strain_rates(grains));
+    }
+    if (time + dt > end_time - time_eps)
+      dt = end_time - time;
+    unsigned int n_wall_nodes;
+    {
+      TimerOutput::Scope t(timer, "explicit step");
+      n_wall_nodes = integrator.step(dt, grains);
+    }
+    time += dt;
+    ++step;
+    const bool finished =
+      time >= end_time - time_eps ||
+      (prm.time.max_steps > 0 && step >= prm.time.max_steps);
+    {
+      TimerOutput::Scope t(timer, "locate and particles to grid");
+      transfer.locate(grains);
+      transfer.particles_to_grid(grains);
+    }
+
+    if (finished || step % prm.output.statistics_interval == 0)
+      {
+        TimerOutput::Scope       t(timer, "diagnostics");
+        const EnergyBalance<dim> e = energy_balance();
+        statistics->write_row(statistics_row(step, time, dt, e, n_wall_nodes));
+        summary.final_energy = e.total();
+        summary.n_points     = e.n_points;
+        if (initial_energy > 0)
+          summary.max_relative_energy_change =
+            std::max(summary.max_relative_energy_change,
+                     std::abs(e.total() - initial_energy) / initial_energy);
+      }
+    if (prm.output.output_interval > 0 &&
+        (finished || time >= next_output - time_eps))
+      {
+        TimerOutput::Scope t(timer, "output");
+        write_frames(time);
+        while (next_output <= time + time_eps)
+          next_output += prm.output.output_interval;
+      }
+
+    const auto now = std::chrono::steady_clock::now();
+    if (prm.output.progress_interval > 0 &&
+        std::chrono::duration<double>(now - last_progress).count() >=
+          prm.output.progress_interval)
+      {
+        last_progress  = now;
+        const double t = std::chrono::duration<double>(now - start).count();
+        pcout << "step " << step << "  t = " << std::setprecision(4) << time
+              << " s  dt = " << dt << " s  E = " << summary.final_energy
+              << "  elapsed " << std::setprecision(3) << t << " s  left ~"
+              << t * (end_time - time) / time << " s" << std::endl;
+      }
+    return !finished;
+  }
+
+
+  template <int dim>
+  RunSummary
+  Simulator<dim>::finish()
+  {
+    summary.n_steps  = step;
+    summary.end_time = time;
+    summary.loop_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
+    pcout << "Finished: " << step << " steps to t = " << std::setprecision(6)
+          << time
+          << " s; max |E - E0|/E0 = " << summary.max_relative_energy_change
+          << "; " << double(summary.n_points) * step / summary.loop_seconds
+          << " particle-steps/s; points lost through open sides: "
+          << points.n_lost_points() << std::endl;
+    return summary;
+  }
+
+
+  template <int dim>
+  const MaterialPoints<dim> &
+  Simulator<dim>::material_points() const
+  {
+    return points;
+  }
+
+
+  template <int dim>
+  EnergyBalance<dim>
+  Simulator<dim>::energy_balance() const
+  {
+    return compute_energy_balance(
+      points, grains, materials, prm.grain_material, communicator);
+  }
+
+
+  template <int dim>
+  double
+  Simulator<dim>::current_time() const
+  {
+    return time;
+  }
+
+
+  template class Simulator<2>;
+  template class Simulator<3>;
+} // namespace gmpm

@@ -1,0 +1,238 @@
+#include <gmpm/fields/footprints.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/fe/fe_q.h>
+
+#include <cmath>
+
+namespace gmpm
+{
+  template <int dim>
+  ParticleGridTransfer<dim>::ParticleGridTransfer(
+    const BackgroundGrid<dim>                              &grid,
+    MaterialPoints<dim>                                    &points,
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
+    const std::vector<unsigned int>                        &grain_material)
+    : grid(grid)
+    , points(points)
+    , materials(materials)
+    , grain_material(grain_material)
+    , shape(FE_Q<dim>(1))
+  {}
+
+
+  template <int dim>
+  void
+  ParticleGridTransfer<dim>::locate(Grains &grains)
+  {
+    using PP = PointProperties<dim>;
+    Tensor<1, dim> inverse_h;
+    for (unsigned int d = 0; d < dim; ++d)
+      inverse_h[d] = 1. / grid.cell_size()[d];
+    auto &handler = points.handler();
+
+    cache.resize(handler.n_locally_owned_particles());
+    std::vector<bool> rebuild(grains.size(), false);
+    unsigned int      j = 0;
+    for (auto particle = handler.begin(); particle != handler.end();
+         ++particle, ++j)
+      {
+        PointCache &c = cache[j];
+        c.properties  = particle->get_properties().data();
+        c.grain       = static_cast<unsigned int>(c.properties[PP::grain]);
+        c.cell        = particle->get_surrounding_cell()->active_cell_index();
+        Q1Shape<dim>::evaluate(particle->get_reference_location(),
+                               c.shape_value,
+                               c.shape_grad);
+        // Eq. (20) on a Cartesian cell: grad = (d xi / dx) d s / d xi.
+        for (unsigned int k = 0; k < n_nodes; ++k)
+          for (unsigned int d = 0; d < dim; ++d)
+            c.shape_grad[k][d] *= inverse_h[d];
+        if (!grains[c.grain]->covers(c.cell))
+          rebuild[c.grain] = true;
+      }
+
+    // Every rank rebuilds the same grains (the DoF distribution is
+    // collective).
+    std::vector<unsigned int> flags(rebuild.begin(), rebuild.end());
+    Utilities::MPI::max(flags, grid.triangulation().get_communicator(), flags);
+    bool any = false;
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        rebuild[g] = flags[g] != 0;
+        any        = any || rebuild[g];
+      }
+    if (any)
+      {
+        std::vector<std::vector<unsigned int>> occupied(grains.size());
+        for (const PointCache &c : cache)
+          if (rebuild[c.grain])
+            occupied[c.grain].push_back(c.cell);
+        rebuild_footprints(grid, grains, rebuild, occupied);
+      }
+
+    for (PointCache &c : cache)
+      c.dofs = grains[c.grain]->cell_dofs(c.cell);
+  }
+
+
+  template <int dim>
+  void
+  ParticleGridTransfer<dim>::particles_to_grid(Grains &grains) const
+  {
+    using PP = PointProperties<dim>;
+    for (auto &grain : grains)
+      grain->zero();
+    std::vector<double *> mass(grains.size()), momentum(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        mass[g]     = grains[g]->mass().begin();
+        momentum[g] = grains[g]->momentum().begin();
+      }
+
+    for (const PointCache &c : cache)
+      {
+        const double  m_p = c.properties[PP::mass];
+        const double *v_p = c.properties + PP::velocity;
+        double       *m   = mass[c.grain];
+        double       *p   = momentum[c.grain];
+        for (unsigned int k = 0; k < n_nodes; ++k)
+          {
+            const double w = m_p * c.shape_value[k];
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const unsigned int i = c.dofs[k * dim + d];
+                m[i] += w;
+                p[i] += w * v_p[d];
+              }
+          }
+      }
+
+    for (auto &grain : grains)
+      {
+        grain->mass().compress(VectorOperation::add);
+        grain->momentum().compress(VectorOperation::add);
+        grain->mass().update_ghost_values();
+        grain->momentum().update_ghost_values();
+        grain->velocity_from_momentum(grain->momentum(), grain->velocity());
+      }
+  }
+
+
+  template <int dim>
+  double
+  ParticleGridTransfer<dim>::compute_strain_rates(const Grains &grains)
+  {
+    std::vector<const double *> velocity(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      velocity[g] = grains[g]->velocity().begin();
+
+    double max_rate_square = 0;
+    for (PointCache &c : cache)
+      {
+        const double  *v = velocity[c.grain];
+        Tensor<2, dim> grad_v;
+        for (unsigned int k = 0; k < n_nodes; ++k)
+          for (unsigned int d = 0; d < dim; ++d)
+            grad_v[d] += v[c.dofs[k * dim + d]] * c.shape_grad[k];
+        // Eq. (19).
+        c.strain_rate = symmetrize(grad_v);
+        // Eq. (120): (1/4)(grad v + grad v^T) : (grad v + grad v^T).
+        max_rate_square =
+          std::max(max_rate_square, c.strain_rate * c.strain_rate);
+      }
+    return std::sqrt(
+      Utilities::MPI::max(max_rate_square,
+                          grid.triangulation().get_communicator()));
+  }
+
+
+  template <int dim>
+  void
+  ParticleGridTransfer<dim>::update_stress_and_internal_force(const double dt,
+                                                              Grains &grains)
+  {
+    using PP = PointProperties<dim>;
+    std::vector<double *> force(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        grains[g]->force() = 0;
+        force[g]           = grains[g]->force().begin();
+      }
+
+    for (PointCache &c : cache)
+      {
+        double                       *q  = c.properties;
+        const SymmetricTensor<2, dim> de = dt * c.strain_rate; // Eq. (46)
+        q[PP::volume] *= 1. + trace(de);                       // Eq. (44)
+        const SymmetricTensor<2, dim> sigma =
+          materials[grain_material[c.grain]]->updated_stress(
+            PP::get_tensor(q, PP::stress), de); // Eq. (45)
+        PP::set_tensor(q, PP::stress, sigma);
+        PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
+
+        // First term of Eq. (47): -sum_p grad_pi . sigma_p V_p.
+        double *f = force[c.grain];
+        for (unsigned int k = 0; k < n_nodes; ++k)
+          {
+            const Tensor<1, dim> f_k =
+              -q[PP::volume] * (sigma * c.shape_grad[k]);
+            for (unsigned int d = 0; d < dim; ++d)
+              f[c.dofs[k * dim + d]] += f_k[d];
+          }
+      }
+
+    for (auto &grain : grains)
+      grain->force().compress(VectorOperation::add);
+  }
+
+
+  template <int dim>
+  void
+  ParticleGridTransfer<dim>::grid_to_particles(const double  dt,
+                                               const Grains &grains)
+  {
+    using PP = PointProperties<dim>;
+    std::vector<const double *> v0(grains.size()), v1(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        v0[g] = grains[g]->velocity().begin();
+        v1[g] = grains[g]->new_velocity().begin();
+      }
+
+    auto        &handler = points.handler();
+    unsigned int j       = 0;
+    for (auto particle = handler.begin(); particle != handler.end();
+         ++particle, ++j)
+      {
+        const PointCache &c = cache[j];
+        Tensor<1, dim>    dv, x_velocity;
+        for (unsigned int k = 0; k < n_nodes; ++k)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const unsigned int i = c.dofs[k * dim + d];
+              dv[d] += c.shape_value[k] * (v1[c.grain][i] - v0[c.grain][i]);
+              x_velocity[d] += c.shape_value[k] * v1[c.grain][i];
+            }
+        for (unsigned int d = 0; d < dim; ++d)
+          c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
+        particle->set_location(particle->get_location() +
+                               dt * x_velocity); // Eq. (42)
+      }
+    points.sort_into_cells();
+  }
+
+
+  template <int dim>
+  unsigned int
+  ParticleGridTransfer<dim>::n_local_points() const
+  {
+    return cache.size();
+  }
+
+
+  template class ParticleGridTransfer<2>;
+  template class ParticleGridTransfer<3>;
+} // namespace gmpm

@@ -1,0 +1,123 @@
+// Bad input stops a run before anything is written, with a message that
+// names the parameter and its value: an unknown entry, a value outside its
+// pattern, unphysical material constants, a grain outside the domain, two
+// overlapping grains, zero points per cell, an end time <= 0, an unknown
+// material name, a grain too small to hold a point.
+
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "tests.h"
+
+namespace
+{
+  const std::string valid = R"(
+subsection Geometry
+  set Upper corner = 1, 1
+  set Number of cells = 10, 10
+end
+subsection Materials
+  subsection Material 1
+    set Name = rock
+    set Density = 2000
+  end
+end
+subsection Grains
+  set Number of grains = 2
+  subsection Grain 1
+    set Center = 0.3, 0.5
+    set Radius = 0.15
+    set Material = rock
+  end
+  subsection Grain 2
+    set Center = 0.7, 0.5
+    set Radius = 0.15
+    set Material = rock
+  end
+end
+subsection Time integration
+  set End time = 0.1
+end
+subsection Output
+  set Directory = parameters_01_output
+end
+)";
+
+  /** @p valid with the line starting with @p key replaced by @p line. */
+  std::string
+  with(const std::string &key, const std::string &line, unsigned int nth = 1)
+  {
+    std::istringstream in(valid);
+    std::string        text, l;
+    unsigned int       seen = 0;
+    while (std::getline(in, l))
+      {
+        if (l.find(key) != std::string::npos && ++seen == nth)
+          l = line;
+        text += l + "\n";
+      }
+    return text;
+  }
+
+  void
+  run(const std::string &title, const std::string &text)
+  {
+    write_file("parameters_01.prm", text);
+    deallog << title << ": ";
+    try
+      {
+        gmpm::parameters::RunParameters<2> prm;
+        prm.read("parameters_01.prm");
+        gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
+        deallog << "accepted" << std::endl;
+      }
+    catch (const ExceptionBase &e)
+      {
+        std::ostringstream message;
+        e.print_info(message);
+        std::string m = message.str();
+        while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+          m.pop_back();
+        deallog << "rejected:" << std::endl << m << std::endl;
+      }
+    deallog << "  output directory created: "
+            << (std::filesystem::exists("parameters_01_output") ? "yes" : "no")
+            << std::endl;
+  }
+} // namespace
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit log(argc, argv);
+  run("valid file", valid);
+  std::filesystem::remove_all("parameters_01_output");
+  run("unknown entry",
+      with("set Number of cells", "  set Number of cels = 10, 10"));
+  run("value outside its pattern",
+      with("set Number of cells", "  set Number of cells = 10, -3"));
+  run("density <= 0", with("set Density", "    set Density = -2000"));
+  run("negative modulus",
+      with("set Density",
+           "    set Density = 2000\n    set Shear modulus = -1e9"));
+  run("Poisson ratio >= 0.5",
+      with("set Density",
+           "    set Density = 2000\n    set Elastic constants = Young and "
+           "Poisson\n    set Poisson's ratio = 0.5"));
+  run("grain outside the domain",
+      with("set Center = 0.7, 0.5", "    set Center = 0.9, 0.5"));
+  run("overlapping grains",
+      with("set Center = 0.7, 0.5", "    set Center = 0.5, 0.5"));
+  run("zero points per cell",
+      with("set Number of grains",
+           "  set Number of grains = 2\n  set Points per cell = 0"));
+  run("end time <= 0", with("set End time", "  set End time = 0"));
+  run("unknown material",
+      with("set Material = rock", "    set Material = sand", 2));
+  run("grain without points",
+      with("set Radius = 0.15", "    set Radius = 0.01"));
+}

@@ -1,0 +1,78 @@
+// The rebounding grain of Table II hits the left wall once: its x-momentum
+// changes sign, no point gets closer to the wall than -dx/2 (none enters
+// the wall by more than half a cell, none is lost), and the total energy
+// stays within a stated bound. The explicit scheme is known to gain energy
+// at impacts (Section 8.3, Fig. 6); the bound here is |E - E0|/E0 < 0.5 for
+// one impact at alpha = 0.25.
+
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include "tests.h"
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit    log(argc, argv);
+  constexpr int dim = 2;
+  write_file("wall_rebound_01.prm", R"(
+subsection Geometry
+  set Upper corner = 1.38006e-4, 1.38006e-4
+  set Number of cells = 17, 17
+end
+subsection Materials
+  subsection Material 1
+    set Name = HMX
+    set Density = 1900
+    set Bulk modulus = 11.36e9
+    set Shear modulus = 7.48e9
+  end
+end
+subsection Grains
+  subsection Grain 1
+    set Center = 6.0885e-5, 6.9003e-5
+    set Radius = 3.6531e-5
+    set Material = HMX
+    set Velocity = -100, 0
+  end
+end
+subsection Time integration
+  set End time = 6e-7
+end
+subsection Output
+  set Directory = wall_rebound_01
+  set Progress interval = 0
+end
+)");
+  gmpm::parameters::RunParameters<dim> prm;
+  prm.read("wall_rebound_01.prm");
+  gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
+  simulator.initialize();
+  const gmpm::EnergyBalance<dim> e0 = simulator.energy_balance();
+
+  const double h         = prm.geometry.cell_size()[0];
+  double       min_x     = 1e300;
+  double       max_drift = 0;
+  do
+    {
+      for (const auto &p : simulator.material_points().handler())
+        min_x = std::min(min_x, p.get_location()[0]);
+      const gmpm::EnergyBalance<dim> e = simulator.energy_balance();
+      max_drift =
+        std::max(max_drift, std::abs(e.total() - e0.total()) / e0.total());
+  } while (simulator.advance());
+  min_x = Utilities::MPI::min(min_x, MPI_COMM_WORLD);
+  const gmpm::EnergyBalance<dim> e1 = simulator.energy_balance();
+
+  deallog << "initial x-momentum < 0: " << check(e0.momentum[0] < 0)
+          << std::endl;
+  deallog << "final x-momentum > 0: " << check(e1.momentum[0] > 0) << std::endl;
+  deallog << "final / initial |x-momentum| = "
+          << std::abs(e1.momentum[0] / e0.momentum[0]) << std::endl;
+  deallog << "no point beyond half a cell into the wall: "
+          << check(min_x > -0.5 * h) << std::endl;
+  deallog << "no point lost: " << check(e1.n_points == e0.n_points)
+          << std::endl;
+  deallog << "max |E - E0|/E0 < 0.5: " << check(max_drift < 0.5) << std::endl;
+  deallog << "max |E - E0|/E0 = " << max_drift << std::endl;
+}
