@@ -10,8 +10,6 @@ namespace gmpm
   BackgroundGrid<dim>::BackgroundGrid(const parameters::Geometry<dim> &geometry,
                                       const MPI_Comm communicator)
     : tria(communicator)
-    , lower(geometry.lower_corner)
-    , upper(geometry.upper_corner)
     , h(geometry.cell_size())
   {
     unsigned int n_refinements = 0;
@@ -29,10 +27,11 @@ namespace gmpm
     for (unsigned int d = 0; d < dim; ++d)
       repetitions[d] = geometry.n_cells[d] >> n_refinements;
     GridGenerator::subdivided_hyper_rectangle(
-      tria, repetitions, lower, upper, true);
+      tria, repetitions, geometry.lower_corner, geometry.upper_corner, true);
     tria.refine_global(n_refinements);
 
-    cells.resize(tria.n_active_cells());
+    std::vector<typename Triangulation<dim>::active_cell_iterator> cells(
+      tria.n_active_cells());
     std::vector<std::vector<unsigned int>> cells_at_vertex(tria.n_vertices());
     for (const auto &cell : tria.active_cell_iterators())
       {
@@ -55,14 +54,6 @@ namespace gmpm
         neighbourhood.insert(neighbourhood.end(), near.begin(), near.end());
         neighbourhood_start.push_back(neighbourhood.size());
       }
-  }
-
-
-  template <int dim>
-  const typename Triangulation<dim>::active_cell_iterator &
-  BackgroundGrid<dim>::cell(const unsigned int active_cell_index) const
-  {
-    return cells[active_cell_index];
   }
 
 
@@ -118,22 +109,6 @@ namespace gmpm
     for (unsigned int d = 0; d < dim; ++d)
       v *= h[d];
     return v;
-  }
-
-
-  template <int dim>
-  const Point<dim> &
-  BackgroundGrid<dim>::lower_corner() const
-  {
-    return lower;
-  }
-
-
-  template <int dim>
-  const Point<dim> &
-  BackgroundGrid<dim>::upper_corner() const
-  {
-    return upper;
   }
 
 

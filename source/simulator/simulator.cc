@@ -54,6 +54,11 @@ namespace gmpm
         {"wall_nodes",
          "grain nodes whose approach to a wall was removed in the step "
          "leading to this row, Eq. (51)"});
+      columns.push_back(
+        {"grain_dofs",
+         "DoFs of all grains' velocity fields (footprints only)"});
+      columns.push_back({"footprint_rebuilds",
+                         "footprint (DoF) rebuilds of all grains so far"});
       return columns;
     }
   } // namespace
@@ -138,6 +143,14 @@ namespace gmpm
       row.push_back(energy.momentum[d]);
     row.push_back(double(energy.n_points));
     row.push_back(double(n_wall_nodes));
+    double dofs = 0, rebuilds = 0;
+    for (const auto &grain : grains)
+      {
+        dofs += grain->n_dofs();
+        rebuilds += grain->n_rebuilds();
+      }
+    row.push_back(dofs);
+    row.push_back(rebuilds);
     return row;
   }
 

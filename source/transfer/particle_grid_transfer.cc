@@ -225,14 +225,6 @@ namespace gmpm
   }
 
 
-  template <int dim>
-  unsigned int
-  ParticleGridTransfer<dim>::n_local_points() const
-  {
-    return cache.size();
-  }
-
-
   template class ParticleGridTransfer<2>;
   template class ParticleGridTransfer<3>;
 } // namespace gmpm

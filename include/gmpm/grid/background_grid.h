@@ -48,15 +48,6 @@ namespace gmpm
     double
     cell_volume() const;
 
-    const Point<dim> &
-    lower_corner() const;
-    const Point<dim> &
-    upper_corner() const;
-
-    /** The active cell with the given active_cell_index(). */
-    const typename Triangulation<dim>::active_cell_iterator &
-    cell(const unsigned int active_cell_index) const;
-
     /**
      * Active cell indices of the cells that share a vertex with the cell
      * @p active_cell_index (itself included); empty for artificial cells.
@@ -67,10 +58,8 @@ namespace gmpm
   private:
     parallel::distributed::Triangulation<dim> tria;
     MappingCartesian<dim>                     cartesian_mapping;
-    Point<dim>                                lower, upper;
     Tensor<1, dim>                            h;
 
-    std::vector<typename Triangulation<dim>::active_cell_iterator> cells;
     /** Compressed rows of vertex_neighbourhood(). */
     std::vector<unsigned int> neighbourhood_start;
     std::vector<unsigned int> neighbourhood;

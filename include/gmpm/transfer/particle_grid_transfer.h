@@ -78,9 +78,6 @@ namespace gmpm
     void
     grid_to_particles(const double dt, const Grains &grains);
 
-    /** Number of locally owned points in the cache. */
-    unsigned int
-    n_local_points() const;
 
   private:
     struct PointCache
