@@ -1,6 +1,8 @@
 // A grain far from every wall translates rigidly: after 100 explicit steps
 // each point has moved by v t to round-off, the stress stays zero and the
-// total energy and momentum are constant to round-off. 2D and 3D.
+// total energy and momentum are constant to round-off. 2D and 3D. Then a
+// box in free fall under gravity: every point's velocity is v0 + g t to
+// round-off and the stress stays zero.
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -67,6 +69,58 @@ test(const std::string &prm_text)
   deallog << "  |P - P0| / |P0| < 1e-13: "
           << check(max_momentum_change < 1e-13 * e0.momentum.norm())
           << std::endl;
+}
+
+
+void
+test_gravity()
+{
+  using PP = gmpm::PointProperties<2>;
+  write_file("free_fall.prm", R"(
+subsection Geometry
+  set Upper corner = 1, 1
+  set Number of cells = 16, 16
+end
+subsection Grains
+  subsection Grain 1
+    set Shape = box
+    set Lower corner = 0.3, 0.5
+    set Upper corner = 0.6, 0.7
+    set Velocity = 0.1, 0
+  end
+end
+subsection Time integration
+  set End time = 0.2
+  set Time step control = fixed
+  set Time step = 2e-3
+  set Gravity = 0, -9.81
+end
+subsection Output
+  set Directory = free_fall
+  set Progress interval = 0
+end
+)");
+  gmpm::parameters::RunParameters<2> prm;
+  prm.read("free_fall.prm");
+  gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
+  simulator.run();
+  const double t = simulator.current_time();
+  Tensor<1, 2> expected;
+  expected[0]      = 0.1;
+  expected[1]      = -9.81 * t;
+  double max_error = 0, max_stress = 0;
+  for (const auto &p : simulator.material_points().handler())
+    {
+      const double *q = p.get_properties().data();
+      max_error  = std::max(max_error, (PP::get_velocity(q) - expected).norm());
+      max_stress = std::max(max_stress, PP::get_tensor(q, PP::stress).norm());
+    }
+  max_error  = Utilities::MPI::max(max_error, MPI_COMM_WORLD);
+  max_stress = Utilities::MPI::max(max_stress, MPI_COMM_WORLD);
+  deallog << "free fall: t = " << t << std::endl;
+  deallog << "  |v - (v0 + g t)| < 1e-12 m/s: " << check(max_error < 1e-12)
+          << std::endl;
+  deallog << "  |stress| < 1e-6 Pa: " << check(max_stress < 1e-6) << std::endl;
 }
 
 
@@ -138,4 +192,5 @@ subsection Output
   set Progress interval = 0
 end
 )");
+  test_gravity();
 }

@@ -216,13 +216,7 @@ namespace gmpm
   void
   GrainField<dim>::velocity_from_momentum(const Vector &p, Vector &v) const
   {
-    const unsigned int n = nodal_mass.locally_owned_size() +
-                           nodal_mass.get_partitioner()->n_ghost_indices();
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        const double m     = nodal_mass.local_element(i);
-        v.local_element(i) = m > 0 ? p.local_element(i) / m : 0;
-      }
+    gmpm::velocity_from_momentum(nodal_mass, p, v);
   }
 
 

@@ -7,6 +7,19 @@
 
 namespace gmpm
 {
+  void
+  velocity_from_momentum(const LinearAlgebra::distributed::Vector<double> &m,
+                         const LinearAlgebra::distributed::Vector<double> &p,
+                         LinearAlgebra::distributed::Vector<double>       &v)
+  {
+    const unsigned int n =
+      m.locally_owned_size() + m.get_partitioner()->n_ghost_indices();
+    for (unsigned int i = 0; i < n; ++i)
+      v.local_element(i) =
+        m.local_element(i) > 0 ? p.local_element(i) / m.local_element(i) : 0;
+  }
+
+
   template <int dim>
   GridNodes<dim>::GridNodes(const BackgroundGrid<dim> &grid)
     : finite_element(FE_Q<dim>(1), dim)
@@ -84,13 +97,7 @@ namespace gmpm
   GridNodes<dim>::center_of_mass_velocity() const
   {
     Vector v(total_momentum);
-    for (unsigned int i = 0;
-         i < v.locally_owned_size() + v.get_partitioner()->n_ghost_indices();
-         ++i)
-      {
-        const double m     = total_mass.local_element(i);
-        v.local_element(i) = m > 0 ? total_momentum.local_element(i) / m : 0;
-      }
+    velocity_from_momentum(total_mass, total_momentum, v);
     return v;
   }
 

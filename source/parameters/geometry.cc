@@ -14,22 +14,16 @@ namespace gmpm
       prm.enter_subsection("Geometry");
       {
         prm.declare_entry("Lower corner",
-                          zero_vector_text<dim>(),
+                          vector_text<dim>("0"),
                           vector_pattern<dim>(),
                           "Lower left corner of the rectangular domain (m).");
-        std::string ones = "1";
-        for (unsigned int d = 1; d < dim; ++d)
-          ones += ", 1";
         prm.declare_entry("Upper corner",
-                          ones,
+                          vector_text<dim>("1"),
                           vector_pattern<dim>(),
                           "Upper right corner of the rectangular domain (m).");
-        std::string cells = "16";
-        for (unsigned int d = 1; d < dim; ++d)
-          cells += ", 16";
         prm.declare_entry(
           "Number of cells",
-          cells,
+          vector_text<dim>("16"),
           Patterns::List(Patterns::Integer(1), dim, dim, ","),
           "Number of uniform Q1 cells in each coordinate direction.");
       }

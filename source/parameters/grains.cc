@@ -18,11 +18,8 @@ namespace gmpm
                         "Shape of the grain: a disk (a ball in 3D) given by "
                         "Center and Radius, or an axis-aligned box given by "
                         "Lower corner and Upper corner.");
-      std::string half = "0.5";
-      for (unsigned int d = 1; d < dim; ++d)
-        half += ", 0.5";
       prm.declare_entry("Center",
-                        half,
+                        vector_text<dim>("0.5"),
                         vector_pattern<dim>(),
                         "Centre of a disk grain (m).");
       prm.declare_entry("Radius",
@@ -30,11 +27,11 @@ namespace gmpm
                         Patterns::Double(),
                         "Radius of a disk grain (m), > 0.");
       prm.declare_entry("Lower corner",
-                        zero_vector_text<dim>(),
+                        vector_text<dim>("0"),
                         vector_pattern<dim>(),
                         "Lower corner of a box grain (m).");
       prm.declare_entry("Upper corner",
-                        zero_vector_text<dim>(),
+                        vector_text<dim>("0"),
                         vector_pattern<dim>(),
                         "Upper corner of a box grain (m).");
       prm.declare_entry("Material",
@@ -43,7 +40,7 @@ namespace gmpm
                         "Name of the grain's material (Materials/Material "
                         "N/Name).");
       prm.declare_entry("Velocity",
-                        zero_vector_text<dim>(),
+                        vector_text<dim>("0"),
                         vector_pattern<dim>(),
                         "Initial velocity of the grain (m/s).");
     }

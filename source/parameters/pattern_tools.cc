@@ -18,11 +18,11 @@ namespace gmpm
 
     template <int dim>
     std::string
-    zero_vector_text()
+    vector_text(const std::string &value)
     {
-      std::string text = "0";
+      std::string text = value;
       for (unsigned int d = 1; d < dim; ++d)
-        text += ", 0";
+        text += ", " + value;
       return text;
     }
 
@@ -79,9 +79,9 @@ namespace gmpm
     template Patterns::List
     vector_pattern<3>();
     template std::string
-    zero_vector_text<2>();
+    vector_text<2>(const std::string &);
     template std::string
-    zero_vector_text<3>();
+    vector_text<3>(const std::string &);
     template Tensor<1, 2>
     get_vector<2>(const ParameterHandler &, const std::string &);
     template Tensor<1, 3>

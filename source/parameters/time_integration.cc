@@ -45,7 +45,7 @@ namespace gmpm
                           Patterns::Double(),
                           "Time step with fixed control (s), > 0.");
         prm.declare_entry("Gravity",
-                          zero_vector_text<dim>(),
+                          vector_text<dim>("0"),
                           vector_pattern<dim>(),
                           "Body force per unit mass (m/s^2).");
       }

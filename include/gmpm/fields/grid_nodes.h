@@ -20,6 +20,16 @@ namespace gmpm
   class GrainField;
 
   /**
+   * v = p / m entry by entry on owned and ghost entries, zero where m = 0
+   * (nodes no point reaches). A nodal velocity is a mass-weighted average
+   * of point velocities, so the division is safe for small masses too.
+   */
+  void
+  velocity_from_momentum(const LinearAlgebra::distributed::Vector<double> &m,
+                         const LinearAlgebra::distributed::Vector<double> &p,
+                         LinearAlgebra::distributed::Vector<double>       &v);
+
+  /**
    * Grid-wide nodal fields summed over all grains: total nodal mass
    * m_i = sum_g m_gi and the centre-of-mass (Fabre-averaged) velocity
    * v_i = sum_g m_gi v_gi / sum_g m_gi, Eqs. (9) and (50). One FE_Q(1)^dim

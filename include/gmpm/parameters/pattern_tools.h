@@ -18,10 +18,10 @@ namespace gmpm
     Patterns::List
     vector_pattern();
 
-    /** The default text "0, 0" (dim zeros) for a vector entry. */
+    /** The text "v, v" (@p value @p dim times) for a vector entry. */
     template <int dim>
     std::string
-    zero_vector_text();
+    vector_text(const std::string &value);
 
     /** Read an entry declared with vector_pattern<dim>(). */
     template <int dim>
