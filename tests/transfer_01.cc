@@ -1,6 +1,8 @@
 // Particle -> grid transfer, Eqs. (36)-(37): the lumped nodal masses and
 // momenta of all grains sum to the particles' total mass and momentum to
 // round-off, and the grid kinetic energy does not exceed the particles'.
+// The contact fields: nodal point volumes sum to the particle volume, and
+// the nodal mass gradients (48) sum to zero (partition of unity).
 // Two grains (a disk and a box) with random particle velocities.
 
 #include <gmpm/diagnostics/energy.h>
@@ -89,18 +91,26 @@ end
                                            materials,
                                            prm.grain_material);
   transfer.locate(grains);
-  transfer.particles_to_grid(grains);
+  transfer.particles_to_grid(grains, true);
 
-  double         nodal_mass = 0;
-  Tensor<1, dim> nodal_momentum;
+  double         nodal_mass = 0, nodal_volume = 0;
+  Tensor<1, dim> nodal_momentum, gradient_sum;
   for (const auto &grain : grains)
     for (unsigned int i = 0; i < grain->mass().locally_owned_size(); ++i)
       {
         nodal_mass += grain->mass().local_element(i) / dim;
+        nodal_volume += grain->point_volume().local_element(i) / dim;
         nodal_momentum[i % dim] += grain->momentum().local_element(i);
+        gradient_sum[i % dim] += grain->mass_gradient().local_element(i);
       }
-  nodal_mass     = Utilities::MPI::sum(nodal_mass, comm);
-  nodal_momentum = Utilities::MPI::sum(nodal_momentum, comm);
+  nodal_mass          = Utilities::MPI::sum(nodal_mass, comm);
+  nodal_volume        = Utilities::MPI::sum(nodal_volume, comm);
+  nodal_momentum      = Utilities::MPI::sum(nodal_momentum, comm);
+  gradient_sum        = Utilities::MPI::sum(gradient_sum, comm);
+  double point_volume = 0;
+  for (const auto &particle : points.handler())
+    point_volume += particle.get_properties()[PP::volume];
+  point_volume = Utilities::MPI::sum(point_volume, comm);
 
   const gmpm::EnergyBalance<dim> e = gmpm::compute_energy_balance(
     points, grains, materials, prm.grain_material, comm);
@@ -112,6 +122,13 @@ end
           << check(std::abs(nodal_mass - e.mass) < 1e-14 * e.mass) << std::endl;
   deallog << "nodal momentum equals particle momentum to 1e-14: "
           << check((nodal_momentum - e.momentum).norm() < 1e-14 * e.mass)
+          << std::endl;
+  deallog << "nodal point volume equals particle volume to 1e-14: "
+          << check(std::abs(nodal_volume - point_volume) < 1e-14 * point_volume)
+          << std::endl;
+  deallog << "sum of nodal mass gradients (48) vanishes to 1e-12 m_p/dx: "
+          << check(gradient_sum.norm() <
+                   1e-12 * e.mass / e.n_points / prm.geometry.cell_size()[0])
           << std::endl;
   deallog << "grid kinetic energy <= particle kinetic energy: "
           << check(e.grid_kinetic <= e.particle_kinetic) << std::endl;

@@ -1,29 +1,55 @@
 #include <gmpm/contact/walls.h>
 
+#include <algorithm>
+
 namespace gmpm
 {
   template <int dim>
-  unsigned int
+  Walls<dim>::Walls(const double friction)
+    : friction(friction)
+  {}
+
+
+  template <int dim>
+  ContactLedger
   Walls<dim>::apply(const GrainField<dim>                      &grain,
                     LinearAlgebra::distributed::Vector<double> &momentum) const
   {
-    const double wall_velocity = 0;
-    unsigned int n_corrected   = 0;
-    const auto  &mass          = grain.mass();
+    const Tensor<1, dim> wall_velocity;
+    ContactLedger        ledger;
+    const auto          &mass = grain.mass();
     for (const auto &wall : grain.wall_dofs())
       {
-        // Outward normal of the wall side: -e_d (lower) or +e_d (upper).
-        const double n        = (wall.side % 2 == 0) ? -1. : 1.;
-        const double m        = mass.local_element(wall.dof);
-        double      &p        = momentum.local_element(wall.dof);
-        const double approach = n * (p - m * wall_velocity);
-        if (approach > 0)
-          {
-            p -= n * approach; // Eq. (51)
-            ++n_corrected;
-          }
+        // The node's DoFs are consecutive; the wall's normal is component
+        // side / 2, outward: -e_d (lower side) or +e_d (upper side).
+        const unsigned int normal_component = wall.side / 2;
+        const unsigned int first            = wall.dof - normal_component;
+        Tensor<1, dim>     n;
+        n[normal_component] = (wall.side % 2 == 0) ? -1. : 1.;
+
+        const double   m = mass.local_element(first);
+        Tensor<1, dim> p;
+        for (unsigned int d = 0; d < dim; ++d)
+          p[d] = momentum.local_element(first + d);
+        const Tensor<1, dim> q   = p - m * wall_velocity; // m (v_g - v_wall)
+        const double         q_n = n * q;
+        if (q_n <= 0) // Eq. (49): not approaching
+          continue;
+
+        const Tensor<1, dim> dp_normal = -q_n * n; // Eq. (51)
+        Tensor<1, dim>       dp_friction;
+        const Tensor<1, dim> q_t     = q - q_n * n;
+        const double         q_t_abs = q_t.norm();
+        if (friction > 0 && q_t_abs > 0) // Eqs. (52)-(54)
+          dp_friction = -std::min(friction * q_n, q_t_abs) / q_t_abs * q_t;
+        const Tensor<1, dim> p_new = p + dp_normal + dp_friction;
+        for (unsigned int d = 0; d < dim; ++d)
+          momentum.local_element(first + d) = p_new[d];
+        ++ledger.n_contact_nodes;
+        ledger.normal_work += (p_new * dp_normal) / m;
+        ledger.friction_work += (p_new * dp_friction) / m;
       }
-    return n_corrected;
+    return ledger;
   }
 
 

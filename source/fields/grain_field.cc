@@ -48,6 +48,8 @@ namespace gmpm
     nodal_momentum.reinit(nodal_mass, true);
     nodal_force.reinit(nodal_mass, true);
     nodal_velocity.reinit(nodal_mass, true);
+    nodal_mass_gradient.reinit(nodal_mass, true);
+    nodal_point_volume.reinit(nodal_mass, true);
     nodal_new_momentum.reinit(nodal_mass, true);
     nodal_new_velocity.reinit(nodal_mass, true);
     const Utilities::MPI::Partitioner &partitioner =
@@ -58,12 +60,15 @@ namespace gmpm
 
     cell_dof_table.clear();
     walls.clear();
-    grid_index.assign(owned.n_elements(), invalid);
+    grid_index.assign(partitioner.locally_owned_size() +
+                        partitioner.n_ghost_indices(),
+                      invalid);
     std::vector<types::global_dof_index> dofs(dofs_per_cell);
     std::vector<types::global_dof_index> grid_dofs(dofs_per_cell);
     unsigned int                         n_blocks = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned() && cell->active_fe_index() == 0)
+      if ((cell->is_locally_owned() || cell->is_ghost()) &&
+          cell->active_fe_index() == 0)
         {
           cell->get_dof_indices(dofs);
           const typename DoFHandler<dim>::active_cell_iterator grid_cell(
@@ -72,6 +77,11 @@ namespace gmpm
             cell->index(),
             &grid_nodes.dof_handler());
           grid_cell->get_dof_indices(grid_dofs);
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            grid_index[partitioner.global_to_local(dofs[i])] =
+              grid_partitioner.global_to_local(grid_dofs[i]);
+          if (cell->is_ghost())
+            continue;
 
           cell_block[cell->active_cell_index()] = n_blocks++;
           for (unsigned int k = 0; k < n_nodes; ++k)
@@ -81,11 +91,7 @@ namespace gmpm
                 // Vertex DoFs are numbered node by node, so the component
                 // of a DoF is its index modulo dim (used by integrators).
                 Assert(dofs[i] % dim == c, ExcInternalError());
-                const unsigned int local = partitioner.global_to_local(dofs[i]);
-                cell_dof_table.push_back(local);
-                if (owned.is_element(dofs[i]))
-                  grid_index[local] =
-                    grid_partitioner.global_to_local(grid_dofs[i]);
+                cell_dof_table.push_back(partitioner.global_to_local(dofs[i]));
               }
 
           for (const unsigned int f : cell->face_indices())
@@ -126,9 +132,11 @@ namespace gmpm
   void
   GrainField<dim>::zero()
   {
-    nodal_mass     = 0;
-    nodal_momentum = 0;
-    nodal_force    = 0;
+    nodal_mass          = 0;
+    nodal_momentum      = 0;
+    nodal_force         = 0;
+    nodal_mass_gradient = 0;
+    nodal_point_volume  = 0;
   }
 
 
@@ -169,6 +177,38 @@ namespace gmpm
   GrainField<dim>::force()
   {
     return nodal_force;
+  }
+
+
+  template <int dim>
+  typename GrainField<dim>::Vector &
+  GrainField<dim>::mass_gradient()
+  {
+    return nodal_mass_gradient;
+  }
+
+
+  template <int dim>
+  const typename GrainField<dim>::Vector &
+  GrainField<dim>::mass_gradient() const
+  {
+    return nodal_mass_gradient;
+  }
+
+
+  template <int dim>
+  typename GrainField<dim>::Vector &
+  GrainField<dim>::point_volume()
+  {
+    return nodal_point_volume;
+  }
+
+
+  template <int dim>
+  const typename GrainField<dim>::Vector &
+  GrainField<dim>::point_volume() const
+  {
+    return nodal_point_volume;
   }
 
 
@@ -230,7 +270,7 @@ namespace gmpm
 
   template <int dim>
   const std::vector<unsigned int> &
-  GrainField<dim>::owned_to_grid() const
+  GrainField<dim>::local_to_grid() const
   {
     return grid_index;
   }

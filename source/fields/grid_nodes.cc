@@ -32,6 +32,30 @@ namespace gmpm
                       relevant,
                       grid.triangulation().get_communicator());
     total_momentum.reinit(total_mass);
+
+    volume.reinit(total_mass);
+    double cell_volume = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      cell_volume *= grid.cell_size()[d];
+    std::vector<types::global_dof_index> dof_indices(
+      finite_element.n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dof_indices);
+          for (const auto i : dof_indices)
+            volume(i) += cell_volume / GeometryInfo<dim>::vertices_per_cell;
+        }
+    volume.compress(VectorOperation::add);
+    volume.update_ghost_values();
+  }
+
+
+  template <int dim>
+  const typename GridNodes<dim>::Vector &
+  GridNodes<dim>::node_volume() const
+  {
+    return volume;
   }
 
 
@@ -68,10 +92,10 @@ namespace gmpm
     total_momentum = 0;
     for (const auto &grain : grains)
       {
-        const std::vector<unsigned int> &to_grid = grain->owned_to_grid();
+        const std::vector<unsigned int> &to_grid = grain->local_to_grid();
         const Vector                    &m       = grain->mass();
         const Vector                    &p       = grain->momentum();
-        for (unsigned int i = 0; i < to_grid.size(); ++i)
+        for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
           {
             total_mass.local_element(to_grid[i]) += m.local_element(i);
             total_momentum.local_element(to_grid[i]) += p.local_element(i);

@@ -4,21 +4,22 @@ namespace gmpm
 {
   template <int dim>
   ExplicitLeapfrog<dim>::ExplicitLeapfrog(ParticleGridTransfer<dim> &transfer,
+                                          GrainContact<dim>         *contact,
                                           const Walls<dim>          &walls,
                                           const Tensor<1, dim>      &gravity)
     : transfer(transfer)
+    , contact(contact)
     , walls(walls)
     , gravity(gravity)
   {}
 
 
   template <int dim>
-  unsigned int
+  StepReport
   ExplicitLeapfrog<dim>::step(const double dt, Grains &grains)
   {
     transfer.update_stress_and_internal_force(dt, grains);
 
-    unsigned int n_wall_nodes = 0;
     for (auto &grain : grains)
       {
         const auto &m  = grain->mass();
@@ -31,13 +32,22 @@ namespace gmpm
           p1.local_element(i) =
             p.local_element(i) +
             dt * (f.local_element(i) + m.local_element(i) * gravity[i % dim]);
-        n_wall_nodes += walls.apply(*grain, p1);
         p1.update_ghost_values();
-        grain->velocity_from_momentum(p1, grain->new_velocity());
+      }
+
+    StepReport report;
+    if (contact)
+      report.grain_contact = contact->apply(grains);
+    for (auto &grain : grains)
+      {
+        report.walls += walls.apply(*grain, grain->new_momentum());
+        grain->new_momentum().update_ghost_values();
+        grain->velocity_from_momentum(grain->new_momentum(),
+                                      grain->new_velocity());
       }
 
     transfer.grid_to_particles(dt, grains);
-    return n_wall_nodes;
+    return report;
   }
 
 

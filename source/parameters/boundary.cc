@@ -30,6 +30,12 @@ namespace gmpm
                               "): wall = rigid frictionless wall at rest "
                               "(contact with the wall, Eqs. (49)-(51)); open "
                               "= material crossing it leaves the run.");
+        prm.declare_entry("Wall friction coefficient",
+                          "0",
+                          Patterns::Double(0),
+                          "Coulomb friction coefficient mu (-) between "
+                          "grains and walls, Eqs. (52)-(54) with the wall "
+                          "as the other body.");
       }
       prm.leave_subsection();
     }
@@ -45,6 +51,7 @@ namespace gmpm
           sides[side] = prm.get(side_name(side)) == "wall" ?
                           BoundaryType::wall :
                           BoundaryType::open;
+        wall_friction = prm.get_double("Wall friction coefficient");
       }
       prm.leave_subsection();
     }

@@ -67,6 +67,7 @@ namespace gmpm
       Grains<dim>::declare_parameters(prm, layout.n_grains);
       TimeIntegration<dim>::declare_parameters(prm);
       Boundary<dim>::declare_parameters(prm);
+      Contact::declare_parameters(prm);
       Output::declare_parameters(prm);
     }
 
@@ -81,6 +82,7 @@ namespace gmpm
       grains.parse_parameters(prm);
       time.parse_parameters(prm);
       boundary.parse_parameters(prm);
+      contact.parse_parameters(prm);
       output.parse_parameters(prm, filename);
       check_consistency();
     }
@@ -108,6 +110,7 @@ namespace gmpm
     {
       const double tolerance =
         1e-12 * (geometry.upper_corner - geometry.lower_corner).norm();
+      contact.resolve(materials);
       grain_material.resize(grains.grains.size());
       for (unsigned int g = 0; g < grains.grains.size(); ++g)
         {

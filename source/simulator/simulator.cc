@@ -55,6 +55,18 @@ namespace gmpm
          "grain nodes whose approach to a wall was removed in the step "
          "leading to this row, Eq. (51)"});
       columns.push_back(
+        {"contact_nodes",
+         "grid nodes where a grain-grain contact correction acted in the "
+         "step leading to this row, Eqs. (49)-(55)"});
+      columns.push_back(
+        {"normal_contact_work",
+         "work of the normal contact corrections so far, Eq. (79); zero "
+         "without volume weighting (J; J/m)"});
+      columns.push_back(
+        {"friction_dissipation",
+         "energy dissipated by grain-grain and wall friction so far, minus "
+         "Eq. (82), >= 0 (J; J/m)"});
+      columns.push_back(
         {"grain_dofs",
          "DoFs of all grains' velocity fields (footprints only)"});
       columns.push_back({"footprint_rebuilds",
@@ -76,7 +88,13 @@ namespace gmpm
     , materials(create_materials<dim>(parameters.materials))
     , points(grid)
     , transfer(grid, points, materials, parameters.grain_material)
-    , integrator(transfer, walls, parameters.time.gravity)
+    , contact(parameters.grains.grains.size() > 1 ?
+                std::make_unique<GrainContact<dim>>(grid_nodes,
+                                                    parameters.contact,
+                                                    parameters.grain_material) :
+                nullptr)
+    , walls(parameters.boundary.wall_friction)
+    , integrator(transfer, contact.get(), walls, parameters.time.gravity)
   {
     grain_fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
     grain_fe.push_back(FE_Nothing<dim>(dim));
@@ -126,7 +144,7 @@ namespace gmpm
                                  const double              time,
                                  const double              dt,
                                  const EnergyBalance<dim> &energy,
-                                 const unsigned int        n_wall_nodes) const
+                                 const StepReport         &report) const
   {
     const double        E   = energy.total();
     std::vector<double> row = {double(step),
@@ -142,7 +160,17 @@ namespace gmpm
     for (unsigned int d = 0; d < dim; ++d)
       row.push_back(energy.momentum[d]);
     row.push_back(double(energy.n_points));
-    row.push_back(double(n_wall_nodes));
+    const std::vector<double> local = {double(report.walls.n_contact_nodes),
+                                       double(
+                                         report.grain_contact.n_contact_nodes),
+                                       accumulated_contact.normal_work,
+                                       accumulated_contact.friction_work};
+    std::vector<double>       sums(local.size());
+    Utilities::MPI::sum(local, communicator, sums);
+    row.push_back(sums[0]);
+    row.push_back(sums[1]);
+    row.push_back(sums[2]);
+    row.push_back(-sums[3]);
     double dofs = 0, rebuilds = 0;
     for (const auto &grain : grains)
       {
@@ -213,11 +241,12 @@ namespace gmpm
     {
       TimerOutput::Scope t(timer, "locate and particles to grid");
       transfer.locate(grains);
-      transfer.particles_to_grid(grains);
+      transfer.particles_to_grid(grains, contact != nullptr);
     }
     const EnergyBalance<dim> initial = energy_balance();
     initial_energy                   = initial.total();
-    statistics->write_row(statistics_row(0, 0., 0., initial, 0));
+    statistics->write_row(statistics_row(0, 0., 0., initial, StepReport()));
+    accumulated_contact = ContactLedger();
     if (vtu)
       {
         TimerOutput::Scope t(timer, "output");
@@ -245,11 +274,15 @@ namespace gmpm
     }
     if (time + dt > end_time - time_eps)
       dt = end_time - time;
-    unsigned int n_wall_nodes;
+    StepReport report;
     {
       TimerOutput::Scope t(timer, "explicit step");
-      n_wall_nodes = integrator.step(dt, grains);
+      report = integrator.step(dt, grains);
     }
+    accumulated_contact.normal_work +=
+      report.grain_contact.normal_work + report.walls.normal_work;
+    accumulated_contact.friction_work +=
+      report.grain_contact.friction_work + report.walls.friction_work;
     time += dt;
     ++step;
     const bool finished =
@@ -258,14 +291,14 @@ namespace gmpm
     {
       TimerOutput::Scope t(timer, "locate and particles to grid");
       transfer.locate(grains);
-      transfer.particles_to_grid(grains);
+      transfer.particles_to_grid(grains, contact != nullptr);
     }
 
     if (finished || step % prm.output.statistics_interval == 0)
       {
         TimerOutput::Scope       t(timer, "diagnostics");
         const EnergyBalance<dim> e = energy_balance();
-        statistics->write_row(statistics_row(step, time, dt, e, n_wall_nodes));
+        statistics->write_row(statistics_row(step, time, dt, e, report));
         summary.final_energy = e.total();
         summary.n_points     = e.n_points;
         if (initial_energy > 0)

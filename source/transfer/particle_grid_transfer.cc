@@ -80,7 +80,8 @@ namespace gmpm
 
   template <int dim>
   void
-  ParticleGridTransfer<dim>::particles_to_grid(Grains &grains) const
+  ParticleGridTransfer<dim>::particles_to_grid(Grains    &grains,
+                                               const bool contact_fields) const
   {
     using PP = PointProperties<dim>;
     for (auto &grain : grains)
@@ -110,12 +111,44 @@ namespace gmpm
           }
       }
 
+    if (contact_fields)
+      {
+        std::vector<double *> gradient(grains.size()), volume(grains.size());
+        for (unsigned int g = 0; g < grains.size(); ++g)
+          {
+            gradient[g] = grains[g]->mass_gradient().begin();
+            volume[g]   = grains[g]->point_volume().begin();
+          }
+        for (const PointCache &c : cache)
+          {
+            const double m_p  = c.properties[PP::mass];
+            const double V_p  = c.properties[PP::volume];
+            double      *grad = gradient[c.grain];
+            double      *vol  = volume[c.grain];
+            for (unsigned int k = 0; k < n_nodes; ++k)
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  const unsigned int i = c.dofs[k * dim + d];
+                  grad[i] += m_p * c.shape_grad[k][d]; // Eq. (48)
+                  vol[i] += V_p * c.shape_value[k];    // Eq. (55)
+                }
+          }
+      }
+
     for (auto &grain : grains)
       {
-        grain->mass().compress(VectorOperation::add);
-        grain->momentum().compress(VectorOperation::add);
-        grain->mass().update_ghost_values();
-        grain->momentum().update_ghost_values();
+        std::vector<typename GrainField<dim>::Vector *> vectors = {
+          &grain->mass(), &grain->momentum()};
+        if (contact_fields)
+          {
+            vectors.push_back(&grain->mass_gradient());
+            vectors.push_back(&grain->point_volume());
+          }
+        for (auto *v : vectors)
+          {
+            v->compress(VectorOperation::add);
+            v->update_ghost_values();
+          }
         grain->velocity_from_momentum(grain->momentum(), grain->velocity());
       }
   }

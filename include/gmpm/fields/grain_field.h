@@ -75,7 +75,7 @@ namespace gmpm
     const unsigned int *
     cell_dofs(const unsigned int active_cell_index) const;
 
-    /** Set mass, momentum and force to zero before a transfer. */
+    /** Set every nodal vector to zero before a transfer. */
     void
     zero();
 
@@ -89,6 +89,21 @@ namespace gmpm
     momentum() const;
     Vector &
     force();
+    /**
+     * sum_p m_p grad_pi at the nodes. Since the nodal density gradient in
+     * weak form is int grad(rho) s_i = -sum_p m_p grad_pi, this is -grad
+     * rho_g, the grain's outward normal of Eq. (48) (unnormalised). Filled
+     * only for contact.
+     */
+    Vector &
+    mass_gradient();
+    const Vector &
+    mass_gradient() const;
+    /** sum_p V_p s_ip, the numerator of Eq. (55). Filled only for contact. */
+    Vector &
+    point_volume();
+    const Vector &
+    point_volume() const;
     /** Grid velocity v_gi^0 = momentum / mass, Eq. (36) (lumped). */
     Vector &
     velocity();
@@ -114,11 +129,12 @@ namespace gmpm
     wall_dofs() const;
 
     /**
-     * For each locally owned DoF of the grain (local index i), the local
-     * index of the same node and component in the grid-wide DoFHandler.
+     * For each local DoF of the grain (owned and ghost, local index i), the
+     * local index of the same node and component in the grid-wide
+     * DoFHandler (GridNodes).
      */
     const std::vector<unsigned int> &
-    owned_to_grid() const;
+    local_to_grid() const;
 
     types::global_dof_index
     n_dofs() const;
@@ -147,6 +163,8 @@ namespace gmpm
     Vector       nodal_momentum;
     Vector       nodal_force;
     Vector       nodal_velocity;
+    Vector       nodal_mass_gradient;
+    Vector       nodal_point_volume;
     Vector       nodal_new_momentum;
     Vector       nodal_new_velocity;
     unsigned int rebuild_count;

@@ -58,6 +58,13 @@ namespace gmpm
     const Vector &
     mass() const;
 
+    /**
+     * Grid volume V_i = integral of s_i of each node (the same value in
+     * each component's entry), the denominator of Eq. (55); with ghosts.
+     */
+    const Vector &
+    node_volume() const;
+
     /** Centre-of-mass velocity, Eq. (50); zero where there is no mass. */
     Vector
     center_of_mass_velocity() const;
@@ -67,6 +74,7 @@ namespace gmpm
     DoFHandler<dim> dofs;
     Vector          total_mass;
     Vector          total_momentum;
+    Vector          volume;
   };
 } // namespace gmpm
 

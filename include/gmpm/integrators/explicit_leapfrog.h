@@ -1,6 +1,7 @@
 #ifndef gmpm_integrators_explicit_leapfrog_h
 #define gmpm_integrators_explicit_leapfrog_h
 
+#include <gmpm/contact/grain_contact.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
@@ -9,6 +10,13 @@
 
 namespace gmpm
 {
+  /** What the contact and wall corrections of one step did. */
+  struct StepReport
+  {
+    ContactLedger grain_contact;
+    ContactLedger walls;
+  };
+
   /**
    * The explicit leapfrog step of Section 3.3, Eqs. (44)-(47), (42)-(43),
    * starting from grid fields already transferred from the particles:
@@ -16,7 +24,8 @@ namespace gmpm
    * 1. strain increment, volume and stress at the half step (44)-(46) from
    *    the grid velocity v^0, and the internal force;
    * 2. trial momentum m v~^1 = m v^0 + dt (f_int + m g), Eq. (47) with f = 0;
-   * 3. walls fix the normal approach, Eqs. (49)-(51) with phi = 1;
+   * 3. contact between grains, then walls, fix the normal approach and
+   *    friction, Eqs. (49)-(55) with phi = 1;
    * 4. particles take the velocity increment (43) and move with v^1 (42).
    */
   template <int dim>
@@ -25,16 +34,19 @@ namespace gmpm
   public:
     using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
 
+    /** @p contact may be null (a single grain needs none). */
     ExplicitLeapfrog(ParticleGridTransfer<dim> &transfer,
+                     GrainContact<dim>         *contact,
                      const Walls<dim>          &walls,
                      const Tensor<1, dim>      &gravity);
 
-    /** Advance by @p dt; returns the number of wall nodes corrected. */
-    unsigned int
+    /** Advance by @p dt. */
+    StepReport
     step(const double dt, Grains &grains);
 
   private:
     ParticleGridTransfer<dim> &transfer;
+    GrainContact<dim>         *contact;
     const Walls<dim>          &walls;
     const Tensor<1, dim>       gravity;
   };

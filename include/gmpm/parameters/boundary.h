@@ -30,6 +30,8 @@ namespace gmpm
     struct Boundary
     {
       std::array<BoundaryType, 2 * dim> sides;
+      /** Coulomb coefficient between grains and walls (-). */
+      double wall_friction;
 
       static void
       declare_parameters(ParameterHandler &prm);

@@ -2,6 +2,7 @@
 #define gmpm_parameters_run_parameters_h
 
 #include <gmpm/parameters/boundary.h>
+#include <gmpm/parameters/contact.h>
 #include <gmpm/parameters/geometry.h>
 #include <gmpm/parameters/grains.h>
 #include <gmpm/parameters/materials.h>
@@ -39,6 +40,7 @@ namespace gmpm
       Grains<dim>          grains;
       TimeIntegration<dim> time;
       Boundary<dim>        boundary;
+      Contact              contact;
       Output               output;
       /** Material index of every grain. */
       std::vector<unsigned int> grain_material;

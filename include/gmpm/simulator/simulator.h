@@ -1,6 +1,7 @@
 #ifndef gmpm_simulator_simulator_h
 #define gmpm_simulator_simulator_h
 
+#include <gmpm/contact/grain_contact.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/diagnostics/energy.h>
 #include <gmpm/fields/grain_field.h>
@@ -92,7 +93,7 @@ namespace gmpm
                    const double              time,
                    const double              dt,
                    const EnergyBalance<dim> &energy,
-                   const unsigned int        n_wall_nodes) const;
+                   const StepReport         &report) const;
     void
     write_frames(const double time);
 
@@ -108,6 +109,7 @@ namespace gmpm
     MaterialPoints<dim>                              points;
     std::vector<std::unique_ptr<GrainField<dim>>>    grains;
     ParticleGridTransfer<dim>                        transfer;
+    std::unique_ptr<GrainContact<dim>>               contact;
     Walls<dim>                                       walls;
     ExplicitLeapfrog<dim>                            integrator;
 
@@ -115,10 +117,12 @@ namespace gmpm
     std::unique_ptr<VtuSeries>      particle_series;
     std::unique_ptr<VtuSeries>      grid_series;
 
-    double                                time;
-    unsigned int                          step;
-    double                                next_output;
-    double                                initial_energy;
+    double       time;
+    unsigned int step;
+    double       next_output;
+    double       initial_energy;
+    /** This rank's contact work summed over all steps so far. */
+    ContactLedger                         accumulated_contact;
     RunSummary                            summary;
     std::chrono::steady_clock::time_point start;
     std::chrono::steady_clock::time_point last_progress;

@@ -48,10 +48,11 @@ namespace gmpm
     /**
      * Eqs. (36)-(37) with the lumped mass: m_gi = sum_p m_p s_ip and
      * m_gi v_gi = sum_p m_p v_p s_ip, summed over ranks; then
-     * v_gi = momentum / mass with ghosts.
+     * v_gi = momentum / mass with ghosts. With @p contact_fields also the
+     * mass gradient (48) and point volume (55) at the nodes.
      */
     void
-    particles_to_grid(Grains &grains) const;
+    particles_to_grid(Grains &grains, const bool contact_fields) const;
 
     /**
      * Rate of strain at every point from the grid velocity v^0, Eq. (19),

@@ -1,0 +1,41 @@
+#ifndef gmpm_parameters_contact_h
+#define gmpm_parameters_contact_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    using namespace dealii;
+
+    struct Materials;
+
+    /** Subsection "Contact": grain-grain contact on the grid (Section 3.4). */
+    struct Contact
+    {
+      /** Scale the contact correction by the volume fraction, Eq. (55). */
+      bool volume_weighting;
+      /** Coulomb coefficient of pairs not listed (-). */
+      double default_friction;
+      /** Text of "Friction coefficients" until resolve() is called. */
+      std::string friction_list;
+      /** mu between material a and b, filled by resolve(). */
+      std::vector<std::vector<double>> friction;
+
+      static void
+      declare_parameters(ParameterHandler &prm);
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      /** Build the friction table; throws naming an unknown material. */
+      void
+      resolve(const Materials &materials);
+    };
+  } // namespace parameters
+} // namespace gmpm
+
+#endif

@@ -1,0 +1,189 @@
+#include <gmpm/contact/grain_contact.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gmpm
+{
+  template <int dim>
+  GrainContact<dim>::GrainContact(
+    const GridNodes<dim>            &grid_nodes,
+    const parameters::Contact       &parameters,
+    const std::vector<unsigned int> &grain_material)
+    : grid_nodes(grid_nodes)
+    , parameters(parameters)
+    , grain_material(grain_material)
+    , grains_at_node((grid_nodes.partitioner().locally_owned_size() +
+                      grid_nodes.partitioner().n_ghost_indices()) /
+                       dim,
+                     0)
+  {}
+
+
+  template <int dim>
+  ContactLedger
+  GrainContact<dim>::apply(Grains &grains)
+  {
+    // Nodes where two or more grains have mass, as (node, grain, dof).
+    auto for_each_grain_node = [&](const auto &action) {
+      for (unsigned int g = 0; g < grains.size(); ++g)
+        {
+          const auto                      &m       = grains[g]->mass();
+          const std::vector<unsigned int> &to_grid = grains[g]->local_to_grid();
+          const unsigned int               n =
+            m.locally_owned_size() + m.get_partitioner()->n_ghost_indices();
+          for (unsigned int i = 0; i < n; i += dim)
+            if (m.local_element(i) > 0)
+              action(to_grid[i] / dim, g, i);
+        }
+    };
+    for_each_grain_node([&](const unsigned int node,
+                            unsigned int,
+                            unsigned int) { ++grains_at_node[node]; });
+    entries.clear();
+    for_each_grain_node(
+      [&](const unsigned int node, const unsigned int g, const unsigned int i) {
+        if (grains_at_node[node] > 1)
+          entries.push_back({node, g, i});
+      });
+    for_each_grain_node([&](const unsigned int node,
+                            unsigned int,
+                            unsigned int) { grains_at_node[node] = 0; });
+    std::sort(entries.begin(),
+              entries.end(),
+              [](const Entry &a, const Entry &b) {
+                return a.node < b.node ||
+                       (a.node == b.node && a.grain < b.grain);
+              });
+
+    const unsigned int n_owned_grid_nodes =
+      grid_nodes.partitioner().locally_owned_size() / dim;
+    const auto   &node_volume = grid_nodes.node_volume();
+    ContactLedger ledger;
+
+    struct Local
+    {
+      double         m;
+      Tensor<1, dim> p;
+      Tensor<1, dim> normal;
+      Tensor<1, dim> dp_normal;
+      Tensor<1, dim> dp_friction;
+    };
+    std::vector<Local> local;
+
+    for (unsigned int begin = 0; begin < entries.size();)
+      {
+        unsigned int end = begin;
+        while (end < entries.size() && entries[end].node == entries[begin].node)
+          ++end;
+        const unsigned int n = end - begin;
+
+        bool any_owned = false;
+        for (unsigned int e = begin; e < end; ++e)
+          any_owned = any_owned ||
+                      entries[e].dof <
+                        grains[entries[e].grain]->mass().locally_owned_size();
+        if (!any_owned)
+          {
+            begin = end;
+            continue;
+          }
+
+        // Gather; centre-of-mass velocity (50), volume fraction (55).
+        local.resize(n);
+        double         M = 0, volume = 0;
+        Tensor<1, dim> P, normal_sum;
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            const Entry     &e     = entries[begin + k];
+            GrainField<dim> &grain = *grains[e.grain];
+            Local           &l     = local[k];
+            l.m                    = grain.mass().local_element(e.dof);
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                l.p[d] = grain.new_momentum().local_element(e.dof + d);
+                l.normal[d] =
+                  grain.mass_gradient().local_element(e.dof + d); // Eq. (48)
+              }
+            M += l.m;
+            P += l.p;
+            normal_sum += l.normal;
+            volume += grain.point_volume().local_element(e.dof);
+          }
+        const Tensor<1, dim> v_cm = P / M;
+        const double         V_f =
+          parameters.volume_weighting ?
+                    volume / node_volume.local_element(entries[begin].node * dim) :
+                    1.;
+
+        // Corrections (51)-(54) on momenta.
+        Tensor<1, dim> sum_normal, sum_friction;
+        bool           corrected = false;
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            Local &l    = local[k];
+            l.dp_normal = l.dp_friction = Tensor<1, dim>();
+            // Eq. (10) for a pair; against the other grains for more.
+            const Tensor<1, dim> against = 2. * l.normal - normal_sum;
+            const double         length  = against.norm();
+            if (length == 0)
+              continue;
+            const Tensor<1, dim> n_g = against / length;
+            const Tensor<1, dim> q   = l.p - l.m * v_cm; // m_g (v~_g - v~)
+            const double         q_n = n_g * q;
+            if (q_n <= 0) // Eq. (49): not approaching
+              continue;
+            corrected   = true;
+            l.dp_normal = -V_f * q_n * n_g; // Eq. (51)
+
+            unsigned int other = (k == 0) ? 1 : 0;
+            for (unsigned int h = 0; h < n; ++h)
+              if (h != k && local[h].m > local[other].m)
+                other = h;
+            const double mu =
+              parameters.friction[grain_material[entries[begin + k].grain]]
+                                 [grain_material[entries[begin + other].grain]];
+            const Tensor<1, dim> q_t     = q - q_n * n_g;
+            const double         q_t_abs = q_t.norm();
+            if (mu > 0 && q_t_abs > 0)
+              // Eqs. (52)-(54): mu' = min(mu, |slip| / normal approach).
+              l.dp_friction =
+                -std::min(mu * V_f * q_n, q_t_abs) / q_t_abs * q_t;
+            sum_normal += l.dp_normal;
+            sum_friction += l.dp_friction;
+          }
+        if (!corrected)
+          {
+            begin = end;
+            continue;
+          }
+        if (entries[begin].node < n_owned_grid_nodes)
+          ++ledger.n_contact_nodes;
+
+        // Eq. (11): no net momentum at the node.
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            Local       &l     = local[k];
+            const Entry &e     = entries[begin + k];
+            auto        &grain = *grains[e.grain];
+            if (e.dof >= grain.mass().locally_owned_size())
+              continue;
+            l.dp_normal -= (l.m / M) * sum_normal;
+            l.dp_friction -= (l.m / M) * sum_friction;
+            const Tensor<1, dim> p_new = l.p + l.dp_normal + l.dp_friction;
+            for (unsigned int d = 0; d < dim; ++d)
+              grain.new_momentum().local_element(e.dof + d) = p_new[d];
+            // Work of the correction with the corrected velocity, Eqs. (79),
+            // (81).
+            ledger.normal_work += (p_new * l.dp_normal) / l.m;
+            ledger.friction_work += (p_new * l.dp_friction) / l.m;
+          }
+        begin = end;
+      }
+    return ledger;
+  }
+
+
+  template class GrainContact<2>;
+  template class GrainContact<3>;
+} // namespace gmpm
