@@ -8,50 +8,14 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include <array>
 #include <sstream>
 
+#include "grain_states.h"
 #include "tests.h"
 
 namespace
 {
   using PP = gmpm::PointProperties<2>;
-
-  struct GrainState
-  {
-    double       mass = 0;
-    Tensor<1, 2> centroid, momentum;
-  };
-
-  std::array<GrainState, 2>
-  grain_states(const gmpm::Simulator<2> &simulator)
-  {
-    std::vector<double> local(10, 0.);
-    for (const auto &p : simulator.material_points().handler())
-      {
-        const double      *q = p.get_properties().data();
-        const unsigned int g = q[PP::grain];
-        local[5 * g] += q[PP::mass];
-        for (unsigned int d = 0; d < 2; ++d)
-          {
-            local[5 * g + 1 + d] += q[PP::mass] * p.get_location()[d];
-            local[5 * g + 3 + d] += q[PP::mass] * q[PP::velocity + d];
-          }
-      }
-    std::vector<double> sums(10);
-    Utilities::MPI::sum(local, MPI_COMM_WORLD, sums);
-    std::array<GrainState, 2> s;
-    for (unsigned int g = 0; g < 2; ++g)
-      {
-        s[g].mass = sums[5 * g];
-        for (unsigned int d = 0; d < 2; ++d)
-          {
-            s[g].centroid[d] = sums[5 * g + 1 + d] / s[g].mass;
-            s[g].momentum[d] = sums[5 * g + 3 + d];
-          }
-      }
-    return s;
-  }
 
 
   void
@@ -103,14 +67,14 @@ end
     simulator.initialize();
     const double R  = 0.15;
     const double h  = prm.geometry.cell_size()[0];
-    const auto   s0 = grain_states(simulator);
+    const auto   s0 = grain_states(simulator, 2);
     const double E0 = simulator.energy_balance().total();
 
     double max_momentum = 0, min_distance = 1e300;
     bool   touched = false;
     do
       {
-        const auto s = grain_states(simulator);
+        const auto s = grain_states(simulator, 2);
         max_momentum =
           std::max(max_momentum, (s[0].momentum + s[1].momentum).norm());
         double local_min = 1e300;
@@ -125,25 +89,12 @@ end
                                 Utilities::MPI::min(local_min, MPI_COMM_WORLD));
         touched      = touched || s[0].momentum[0] < 0.99 * s0[0].momentum[0];
     } while (simulator.advance());
-    const auto s1 = grain_states(simulator);
+    const auto s1 = grain_states(simulator, 2);
 
     // The last statistics row holds the accumulated normal contact work.
-    double normal_work = 0, contact_nodes = -1;
-    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-      {
-        std::ifstream in("contact_01_output/statistics");
-        std::string   line, last;
-        while (std::getline(in, line))
-          if (!line.empty() && line[0] != '#')
-            last = line;
-        std::istringstream  row(last);
-        std::vector<double> v;
-        double              x;
-        while (row >> x)
-          v.push_back(x);
-        contact_nodes = v[12];
-        normal_work   = v[13];
-      }
+    const auto   rows = read_statistics("contact_01_output/statistics");
+    const double contact_nodes = rows.empty() ? -1 : rows.back()[12];
+    const double normal_work   = rows.empty() ? 0 : rows.back()[13];
 
     deallog << "volume weighting " << (volume_weighting ? "on" : "off") << ":"
             << std::endl;

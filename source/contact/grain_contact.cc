@@ -1,5 +1,7 @@
 #include <gmpm/contact/grain_contact.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,10 +11,12 @@ namespace gmpm
   GrainContact<dim>::GrainContact(
     const GridNodes<dim>            &grid_nodes,
     const parameters::Contact       &parameters,
-    const std::vector<unsigned int> &grain_material)
+    const std::vector<unsigned int> &grain_material,
+    const PrescribedMotion<dim>     &prescribed_motion)
     : grid_nodes(grid_nodes)
     , parameters(parameters)
     , grain_material(grain_material)
+    , prescribed_motion(prescribed_motion)
     , grains_at_node((grid_nodes.partitioner().locally_owned_size() +
                       grid_nodes.partitioner().n_ghost_indices()) /
                        dim,
@@ -56,6 +60,9 @@ namespace gmpm
                        (a.node == b.node && a.grain < b.grain);
               });
 
+    if (parameters.bonding() && !bonds_formed)
+      form_bonds();
+
     const unsigned int n_owned_grid_nodes =
       grid_nodes.partitioner().locally_owned_size() / dim;
     const auto   &node_volume = grid_nodes.node_volume();
@@ -68,6 +75,7 @@ namespace gmpm
       Tensor<1, dim> normal;
       Tensor<1, dim> dp_normal;
       Tensor<1, dim> dp_friction;
+      Tensor<1, dim> dp_bond;
     };
     std::vector<Local> local;
 
@@ -93,6 +101,7 @@ namespace gmpm
         local.resize(n);
         double         M = 0, volume = 0;
         Tensor<1, dim> P, normal_sum;
+        int            driver = -1;
         for (unsigned int k = 0; k < n; ++k)
           {
             const Entry     &e     = entries[begin + k];
@@ -105,24 +114,32 @@ namespace gmpm
                 l.normal[d] =
                   grain.mass_gradient().local_element(e.dof + d); // Eq. (48)
               }
+            if (prescribed_motion.is_driven(e.grain))
+              driver = k;
             M += l.m;
             P += l.p;
             normal_sum += l.normal;
             volume += grain.point_volume().local_element(e.dof);
           }
-        const Tensor<1, dim> v_cm = P / M;
-        const double         V_f =
+        const Tensor<1, dim> v_cm =
+          (driver >= 0) ?
+            prescribed_motion.velocity(entries[begin + driver].grain) :
+            P / M;
+        const double V_f =
           parameters.volume_weighting ?
-                    volume / node_volume.local_element(entries[begin].node * dim) :
-                    1.;
+            volume / node_volume.local_element(entries[begin].node * dim) :
+            1.;
 
         // Corrections (51)-(54) on momenta.
-        Tensor<1, dim> sum_normal, sum_friction;
+        Tensor<1, dim> sum_normal, sum_friction, sum_bond;
         bool           corrected = false;
         for (unsigned int k = 0; k < n; ++k)
           {
             Local &l    = local[k];
-            l.dp_normal = l.dp_friction = Tensor<1, dim>();
+            l.dp_normal = l.dp_friction = l.dp_bond = Tensor<1, dim>();
+            if (driver >= 0 &&
+                prescribed_motion.is_driven(entries[begin + k].grain))
+              continue;
             // Eq. (10) for a pair; against the other grains for more.
             const Tensor<1, dim> against = 2. * l.normal - normal_sum;
             const double         length  = against.norm();
@@ -131,6 +148,14 @@ namespace gmpm
             const Tensor<1, dim> n_g = against / length;
             const Tensor<1, dim> q   = l.p - l.m * v_cm; // m_g (v~_g - v~)
             const double         q_n = n_g * q;
+            if (bonded_to_node(grains, begin, end, k, n_g))
+              {
+                // A bond prevents all relative motion.
+                corrected = true;
+                l.dp_bond = -q;
+                sum_bond += l.dp_bond;
+                continue;
+              }
             if (q_n <= 0) // Eq. (49): not approaching
               continue;
             corrected   = true;
@@ -160,7 +185,9 @@ namespace gmpm
         if (entries[begin].node < n_owned_grid_nodes)
           ++ledger.n_contact_nodes;
 
-        // Eq. (11): no net momentum at the node.
+        // Eq. (11): no net momentum at the node, unless a driver takes it.
+        if (driver >= 0)
+          sum_normal = sum_friction = sum_bond = Tensor<1, dim>();
         for (unsigned int k = 0; k < n; ++k)
           {
             Local       &l     = local[k];
@@ -170,17 +197,129 @@ namespace gmpm
               continue;
             l.dp_normal -= (l.m / M) * sum_normal;
             l.dp_friction -= (l.m / M) * sum_friction;
-            const Tensor<1, dim> p_new = l.p + l.dp_normal + l.dp_friction;
+            l.dp_bond -= (l.m / M) * sum_bond;
+            const Tensor<1, dim> p_new =
+              l.p + l.dp_normal + l.dp_friction + l.dp_bond;
             for (unsigned int d = 0; d < dim; ++d)
               grain.new_momentum().local_element(e.dof + d) = p_new[d];
             // Work of the correction with the corrected velocity, Eqs. (79),
             // (81).
             ledger.normal_work += (p_new * l.dp_normal) / l.m;
             ledger.friction_work += (p_new * l.dp_friction) / l.m;
+            ledger.bond_work += (p_new * l.dp_bond) / l.m;
           }
         begin = end;
       }
+    if (parameters.bonding())
+      break_bonds();
     return ledger;
+  }
+
+
+  template <int dim>
+  void
+  GrainContact<dim>::form_bonds()
+  {
+    std::vector<unsigned int> touching;
+    for (unsigned int begin = 0; begin < entries.size();)
+      {
+        unsigned int end = begin;
+        while (end < entries.size() && entries[end].node == entries[begin].node)
+          ++end;
+        for (unsigned int a = begin; a < end; ++a)
+          for (unsigned int b = a + 1; b < end; ++b)
+            if (bond_strength(entries[a].grain, entries[b].grain) > 0)
+              {
+                touching.push_back(entries[a].grain);
+                touching.push_back(entries[b].grain);
+              }
+        begin = end;
+      }
+    for (const auto &pairs :
+         Utilities::MPI::all_gather(communicator(), touching))
+      for (unsigned int i = 0; i < pairs.size(); i += 2)
+        bonds.insert({pairs[i], pairs[i + 1]});
+    bonds_formed = true;
+  }
+
+
+  template <int dim>
+  bool
+  GrainContact<dim>::bonded_to_node(const Grains         &grains,
+                                    const unsigned int    begin,
+                                    const unsigned int    end,
+                                    const unsigned int    k,
+                                    const Tensor<1, dim> &normal)
+  {
+    if (bonds.empty())
+      return false;
+    const Entry &e = entries[begin + k];
+    for (unsigned int h = begin; h < end; ++h)
+      {
+        const Entry &other = entries[h];
+        if (h == begin + k ||
+            bonds.count({std::min(e.grain, other.grain),
+                         std::max(e.grain, other.grain)}) == 0)
+          continue;
+        // Eq. (12): the grain's normal traction n.sigma_g.n at the node.
+        const GrainField<dim> &grain    = *grains[e.grain];
+        double                 traction = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          for (unsigned int c = 0; c < dim; ++c)
+            traction += normal[d] *
+                        grain.stress_row(d).local_element(e.dof + c) *
+                        normal[c];
+        traction /= grain.mass().local_element(e.dof);
+        if (traction < bond_strength(e.grain, other.grain))
+          return true;
+        broken.push_back(std::min(e.grain, other.grain));
+        broken.push_back(std::max(e.grain, other.grain));
+      }
+    return false;
+  }
+
+
+  template <int dim>
+  void
+  GrainContact<dim>::break_bonds()
+  {
+    for (const auto &pairs : Utilities::MPI::all_gather(communicator(), broken))
+      for (unsigned int i = 0; i < pairs.size(); i += 2)
+        n_debonded += bonds.erase({pairs[i], pairs[i + 1]});
+    broken.clear();
+  }
+
+
+  template <int dim>
+  double
+  GrainContact<dim>::bond_strength(const unsigned int a,
+                                   const unsigned int b) const
+  {
+    return parameters.bond_strength[grain_material[a]][grain_material[b]];
+  }
+
+
+  template <int dim>
+  MPI_Comm
+  GrainContact<dim>::communicator() const
+  {
+    return grid_nodes.partitioner().get_mpi_communicator();
+  }
+
+
+  template <int dim>
+  unsigned int
+  GrainContact<dim>::n_bonded_pairs() const
+  {
+    return bonds.size();
+  }
+
+
+  template <int dim>
+  unsigned int
+  GrainContact<dim>::n_debonded_pairs() const
+  {
+    return n_debonded;
   }
 
 

@@ -5,9 +5,28 @@
 namespace gmpm
 {
   template <int dim>
-  Walls<dim>::Walls(const double friction)
-    : friction(friction)
-  {}
+  Walls<dim>::Walls(const parameters::Boundary<dim> &boundary)
+    : boundary(boundary)
+  {
+    for (unsigned int side = 0; side < 2 * dim; ++side)
+      {
+        velocity_functions[side] = std::make_unique<FunctionParser<1>>(dim);
+        velocity_functions[side]->initialize("t",
+                                             boundary.wall_velocity[side],
+                                             {});
+      }
+    set_time(0);
+  }
+
+
+  template <int dim>
+  void
+  Walls<dim>::set_time(const double time)
+  {
+    for (unsigned int side = 0; side < 2 * dim; ++side)
+      for (unsigned int d = 0; d < dim; ++d)
+        velocity[side][d] = velocity_functions[side]->value(Point<1>(time), d);
+  }
 
 
   template <int dim>
@@ -15,9 +34,8 @@ namespace gmpm
   Walls<dim>::apply(const GrainField<dim>                      &grain,
                     LinearAlgebra::distributed::Vector<double> &momentum) const
   {
-    const Tensor<1, dim> wall_velocity;
-    ContactLedger        ledger;
-    const auto          &mass = grain.mass();
+    ContactLedger ledger;
+    const auto   &mass = grain.mass();
     for (const auto &wall : grain.wall_dofs())
       {
         // The node's DoFs are consecutive; the wall's normal is component
@@ -31,10 +49,20 @@ namespace gmpm
         Tensor<1, dim> p;
         for (unsigned int d = 0; d < dim; ++d)
           p[d] = momentum.local_element(first + d);
-        const Tensor<1, dim> q   = p - m * wall_velocity; // m (v_g - v_wall)
-        const double         q_n = n * q;
+        const Tensor<1, dim> q = p - m * velocity[wall.side]; // m (v_g - v_w)
+        if (boundary.sides[wall.side] ==
+            parameters::BoundaryType::attached_wall)
+          {
+            if (m > 0)
+              ++ledger.n_contact_nodes;
+            for (unsigned int d = 0; d < dim; ++d)
+              momentum.local_element(first + d) -= q[d];
+            continue;
+          }
+        const double q_n = n * q;
         if (q_n <= 0) // Eq. (49): not approaching
           continue;
+        const double friction = boundary.wall_friction;
 
         const Tensor<1, dim> dp_normal = -q_n * n; // Eq. (51)
         Tensor<1, dim>       dp_friction;

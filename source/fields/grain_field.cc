@@ -10,13 +10,15 @@ namespace gmpm
   GrainField<dim>::GrainField(const BackgroundGrid<dim>       &grid,
                               const hp::FECollection<dim>     &fe_collection,
                               const GridNodes<dim>            &grid_nodes,
-                              const parameters::Boundary<dim> &boundary)
+                              const parameters::Boundary<dim> &boundary,
+                              const bool                       with_stress)
     : grid(grid)
     , fe_collection(fe_collection)
     , grid_nodes(grid_nodes)
     , boundary(boundary)
     , dof_handler(grid.triangulation())
     , cell_block(grid.triangulation().n_active_cells(), invalid)
+    , nodal_stress(with_stress ? dim : 0)
     , rebuild_count(0)
   {}
 
@@ -52,8 +54,11 @@ namespace gmpm
     nodal_point_volume.reinit(nodal_mass, true);
     nodal_new_momentum.reinit(nodal_mass, true);
     nodal_new_velocity.reinit(nodal_mass, true);
+    for (Vector &row : nodal_stress)
+      row.reinit(nodal_mass, true);
     const Utilities::MPI::Partitioner &partitioner =
       *nodal_mass.get_partitioner();
+    periodic_nodes.reinit(grid, dof_handler, partitioner);
 
     const Utilities::MPI::Partitioner &grid_partitioner =
       grid_nodes.partitioner();
@@ -98,7 +103,8 @@ namespace gmpm
             if (cell->at_boundary(f))
               {
                 const unsigned int side = cell->face(f)->boundary_id();
-                if (boundary.sides[side] != parameters::BoundaryType::wall)
+                if (boundary.sides[side] == parameters::BoundaryType::open ||
+                    boundary.sides[side] == parameters::BoundaryType::periodic)
                   continue;
                 for (unsigned int v = 0;
                      v < GeometryInfo<dim>::vertices_per_face;
@@ -125,6 +131,15 @@ namespace gmpm
                               return a.dof == b.dof && a.side == b.side;
                             }),
                 walls.end());
+  }
+
+
+  template <int dim>
+  void
+  GrainField<dim>::assemble(Vector &v) const
+  {
+    v.compress(VectorOperation::add);
+    periodic_nodes.fold(v);
   }
 
 
@@ -213,6 +228,30 @@ namespace gmpm
 
 
   template <int dim>
+  bool
+  GrainField<dim>::has_stress() const
+  {
+    return !nodal_stress.empty();
+  }
+
+
+  template <int dim>
+  typename GrainField<dim>::Vector &
+  GrainField<dim>::stress_row(const unsigned int d)
+  {
+    return nodal_stress[d];
+  }
+
+
+  template <int dim>
+  const typename GrainField<dim>::Vector &
+  GrainField<dim>::stress_row(const unsigned int d) const
+  {
+    return nodal_stress[d];
+  }
+
+
+  template <int dim>
   typename GrainField<dim>::Vector &
   GrainField<dim>::velocity()
   {
@@ -257,6 +296,7 @@ namespace gmpm
   GrainField<dim>::velocity_from_momentum(const Vector &p, Vector &v) const
   {
     gmpm::velocity_from_momentum(nodal_mass, p, v);
+    periodic_nodes.unfold(v);
   }
 
 

@@ -47,7 +47,8 @@ namespace gmpm
             volume(i) += cell_volume / GeometryInfo<dim>::vertices_per_cell;
         }
     volume.compress(VectorOperation::add);
-    volume.update_ghost_values();
+    periodic_nodes.reinit(grid, dofs, *volume.get_partitioner());
+    periodic_nodes.fold(volume);
   }
 
 

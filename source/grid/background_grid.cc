@@ -1,16 +1,23 @@
 #include <gmpm/grid/background_grid.h>
 
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
+#include <cmath>
+#include <unordered_map>
 
 namespace gmpm
 {
   template <int dim>
   BackgroundGrid<dim>::BackgroundGrid(const parameters::Geometry<dim> &geometry,
-                                      const MPI_Comm communicator)
+                                      const MPI_Comm               communicator,
+                                      const std::array<bool, dim> &periodic)
     : tria(communicator)
     , h(geometry.cell_size())
+    , lower(geometry.lower_corner)
+    , upper(geometry.upper_corner)
+    , periodic(periodic)
   {
     unsigned int n_refinements = 0;
     while (true)
@@ -28,17 +35,43 @@ namespace gmpm
       repetitions[d] = geometry.n_cells[d] >> n_refinements;
     GridGenerator::subdivided_hyper_rectangle(
       tria, repetitions, geometry.lower_corner, geometry.upper_corner, true);
+    std::vector<GridTools::PeriodicFacePair<
+      typename parallel::distributed::Triangulation<dim>::cell_iterator>>
+      matched_faces;
+    for (unsigned int d = 0; d < dim; ++d)
+      if (periodic[d])
+        GridTools::collect_periodic_faces(
+          tria, 2 * d, 2 * d + 1, d, matched_faces);
+    if (!matched_faces.empty())
+      tria.add_periodicity(matched_faces);
     tria.refine_global(n_refinements);
+
+    // Vertices are identified by their grid coordinates, wrapped in the
+    // periodic directions, so that neighbourhoods extend across them.
+    auto vertex_key = [&](const Point<dim> &x) {
+      unsigned long key = 0, stride = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const unsigned long n = geometry.n_cells[d];
+          unsigned long       i = std::lround((x[d] - lower[d]) / h[d]);
+          if (periodic[d])
+            i %= n;
+          key += i * stride;
+          stride *= n + 1;
+        }
+      return key;
+    };
 
     std::vector<typename Triangulation<dim>::active_cell_iterator> cells(
       tria.n_active_cells());
-    std::vector<std::vector<unsigned int>> cells_at_vertex(tria.n_vertices());
+    std::unordered_map<unsigned long, std::vector<unsigned int>>
+      cells_at_vertex;
     for (const auto &cell : tria.active_cell_iterators())
       {
         cells[cell->active_cell_index()] = cell;
         if (!cell->is_artificial())
           for (const unsigned int v : cell->vertex_indices())
-            cells_at_vertex[cell->vertex_index(v)].push_back(
+            cells_at_vertex[vertex_key(cell->vertex(v))].push_back(
               cell->active_cell_index());
       }
     neighbourhood_start.assign(1, 0);
@@ -47,7 +80,8 @@ namespace gmpm
         std::vector<unsigned int> near;
         if (!cell->is_artificial())
           for (const unsigned int v : cell->vertex_indices())
-            for (const unsigned int c : cells_at_vertex[cell->vertex_index(v)])
+            for (const unsigned int c :
+                 cells_at_vertex[vertex_key(cell->vertex(v))])
               near.push_back(c);
         std::sort(near.begin(), near.end());
         near.erase(std::unique(near.begin(), near.end()), near.end());
@@ -66,6 +100,31 @@ namespace gmpm
                              neighbourhood_start[active_cell_index],
                            neighbourhood.data() +
                              neighbourhood_start[active_cell_index + 1]);
+  }
+
+
+  template <int dim>
+  bool
+  BackgroundGrid<dim>::is_periodic(const unsigned int d) const
+  {
+    return periodic[d];
+  }
+
+
+  template <int dim>
+  Point<dim>
+  BackgroundGrid<dim>::wrap(const Point<dim> &x) const
+  {
+    Point<dim> y = x;
+    for (unsigned int d = 0; d < dim; ++d)
+      if (periodic[d])
+        {
+          const double length = upper[d] - lower[d];
+          y[d] -= length * std::floor((y[d] - lower[d]) / length);
+          if (y[d] >= upper[d])
+            y[d] = lower[d];
+        }
+    return y;
   }
 
 

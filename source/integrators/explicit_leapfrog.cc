@@ -3,13 +3,16 @@
 namespace gmpm
 {
   template <int dim>
-  ExplicitLeapfrog<dim>::ExplicitLeapfrog(ParticleGridTransfer<dim> &transfer,
-                                          GrainContact<dim>         *contact,
-                                          const Walls<dim>          &walls,
-                                          const Tensor<1, dim>      &gravity)
+  ExplicitLeapfrog<dim>::ExplicitLeapfrog(
+    ParticleGridTransfer<dim>   &transfer,
+    GrainContact<dim>           *contact,
+    const Walls<dim>            &walls,
+    const PrescribedMotion<dim> &prescribed_motion,
+    const Tensor<1, dim>        &gravity)
     : transfer(transfer)
     , contact(contact)
     , walls(walls)
+    , prescribed_motion(prescribed_motion)
     , gravity(gravity)
   {}
 
@@ -20,30 +23,35 @@ namespace gmpm
   {
     transfer.update_stress_and_internal_force(dt, grains);
 
-    for (auto &grain : grains)
+    for (unsigned int g = 0; g < grains.size(); ++g)
       {
-        const auto &m  = grain->mass();
-        const auto &p  = grain->momentum();
-        const auto &f  = grain->force();
-        auto       &p1 = grain->new_momentum();
+        GrainField<dim> &grain = *grains[g];
+        const auto      &m     = grain.mass();
+        const auto      &p     = grain.momentum();
+        const auto      &f     = grain.force();
+        auto            &p1    = grain.new_momentum();
         // Eq. (47) in momentum form: no division by the nodal mass. Owned
         // DoFs are numbered node by node, components consecutively.
         for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
           p1.local_element(i) =
             p.local_element(i) +
             dt * (f.local_element(i) + m.local_element(i) * gravity[i % dim]);
+        if (prescribed_motion.is_driven(g))
+          prescribed_motion.impose(g, grain, p1);
         p1.update_ghost_values();
       }
 
     StepReport report;
     if (contact)
       report.grain_contact = contact->apply(grains);
-    for (auto &grain : grains)
+    for (unsigned int g = 0; g < grains.size(); ++g)
       {
-        report.walls += walls.apply(*grain, grain->new_momentum());
-        grain->new_momentum().update_ghost_values();
-        grain->velocity_from_momentum(grain->new_momentum(),
-                                      grain->new_velocity());
+        GrainField<dim> &grain = *grains[g];
+        if (!prescribed_motion.is_driven(g))
+          report.walls += walls.apply(grain, grain.new_momentum());
+        grain.new_momentum().update_ghost_values();
+        grain.velocity_from_momentum(grain.new_momentum(),
+                                     grain.new_velocity());
       }
 
     transfer.grid_to_particles(dt, grains);

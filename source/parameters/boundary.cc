@@ -1,4 +1,9 @@
 #include <gmpm/parameters/boundary.h>
+#include <gmpm/parameters/pattern_tools.h>
+
+#include <deal.II/base/function_parser.h>
+
+#include <cmath>
 
 namespace gmpm
 {
@@ -21,15 +26,31 @@ namespace gmpm
       prm.enter_subsection("Boundary");
       {
         for (unsigned int side = 0; side < 2 * dim; ++side)
-          prm.declare_entry(side_name(side),
-                            "wall",
-                            Patterns::Selection("wall|open"),
-                            "Side " + side_name(side) +
-                              " (normal along coordinate " +
-                              std::to_string(side / 2) +
-                              "): wall = rigid frictionless wall at rest "
-                              "(contact with the wall, Eqs. (49)-(51)); open "
-                              "= material crossing it leaves the run.");
+          {
+            prm.declare_entry(
+              side_name(side),
+              "wall",
+              Patterns::Selection("wall|attached wall|open|periodic"),
+              "Side " + side_name(side) + " (normal along coordinate " +
+                std::to_string(side / 2) +
+                "): wall = rigid wall moving with '" + side_name(side) +
+                " wall velocity': contact with the wall stops a grain's "
+                "approach, lets it leave freely and applies the wall "
+                "friction, Eqs. (49)-(54); attached wall = grains stick to "
+                "the wall and move with it; open = material crossing it "
+                "leaves the run; periodic = joined to the opposite side, "
+                "which must be periodic too: material leaving through one "
+                "enters through the other with its state.");
+            prm.declare_entry(
+              side_name(side) + " wall velocity",
+              dim == 2 ? "0; 0" : "0; 0; 0",
+              Patterns::Anything(),
+              "Velocity of the " + side_name(side) +
+                " wall (m/s): one function of the time t (s) per "
+                "component, separated by ';' (muparser syntax, e.g. "
+                "'0; -10*min(t/1.2e-7, 1)' for a step to -10 m/s with a "
+                "linear ramp of 0.12 us).");
+          }
         prm.declare_entry("Wall friction coefficient",
                           "0",
                           Patterns::Double(0),
@@ -48,12 +69,53 @@ namespace gmpm
       prm.enter_subsection("Boundary");
       {
         for (unsigned int side = 0; side < 2 * dim; ++side)
-          sides[side] = prm.get(side_name(side)) == "wall" ?
-                          BoundaryType::wall :
-                          BoundaryType::open;
+          {
+            const std::string type = prm.get(side_name(side));
+            sides[side]            = type == "wall"     ? BoundaryType::wall :
+                                     type == "open"     ? BoundaryType::open :
+                                     type == "periodic" ? BoundaryType::periodic :
+                                                          BoundaryType::attached_wall;
+            const std::string name = side_name(side) + " wall velocity";
+            wall_velocity[side]    = prm.get(name);
+            try
+              {
+                FunctionParser<1> f(dim);
+                f.initialize("t", wall_velocity[side], {});
+                for (unsigned int d = 0; d < dim; ++d)
+                  AssertThrow(std::isfinite(f.value(Point<1>(0.), d)),
+                              ExcMessage("not finite at t = 0"));
+              }
+            catch (...)
+              {
+                require(false,
+                        "Boundary/" + name,
+                        wall_velocity[side],
+                        "must be " + std::to_string(dim) +
+                          " functions of t separated by ';', finite at "
+                          "t = 0.");
+              }
+          }
+        for (unsigned int d = 0; d < dim; ++d)
+          require((sides[2 * d] == BoundaryType::periodic) ==
+                    (sides[2 * d + 1] == BoundaryType::periodic),
+                  "Boundary/" + side_name(2 * d + 1),
+                  prm.get(side_name(2 * d + 1)),
+                  "must be periodic exactly when '" + side_name(2 * d) +
+                    "' is (it is '" + prm.get(side_name(2 * d)) + "').");
         wall_friction = prm.get_double("Wall friction coefficient");
       }
       prm.leave_subsection();
+    }
+
+
+    template <int dim>
+    std::array<bool, dim>
+    Boundary<dim>::periodic_directions() const
+    {
+      std::array<bool, dim> periodic;
+      for (unsigned int d = 0; d < dim; ++d)
+        periodic[d] = sides[2 * d] == BoundaryType::periodic;
+      return periodic;
     }
 
 

@@ -33,6 +33,22 @@ namespace gmpm
                           "Coulomb coefficients of particular pairs of "
                           "materials: a comma separated list of "
                           "'material_a : material_b : mu' (-).");
+        prm.declare_entry("Bond strength",
+                          "0",
+                          Patterns::Double(0),
+                          "Bond strength sigma_bond (Pa) of grains whose pair "
+                          "of materials is not listed in 'Bond strengths'. "
+                          "Grains of a pair with sigma_bond > 0 that touch at "
+                          "the start are bonded: they move together until "
+                          "the normal traction n.sigma.n at a shared node "
+                          "reaches sigma_bond, Eq. (12), and then debond for "
+                          "good. 0: no bonds.");
+        prm.declare_entry("Bond strengths",
+                          "",
+                          Patterns::Anything(),
+                          "Bond strengths of particular pairs of materials: "
+                          "a comma separated list of "
+                          "'material_a : material_b : sigma_bond' (Pa).");
       }
       prm.leave_subsection();
     }
@@ -43,41 +59,86 @@ namespace gmpm
     {
       prm.enter_subsection("Contact");
       {
-        volume_weighting = prm.get_bool("Volume weighting");
-        default_friction = prm.get_double("Friction coefficient");
-        friction_list    = prm.get("Friction coefficients");
+        volume_weighting      = prm.get_bool("Volume weighting");
+        default_friction      = prm.get_double("Friction coefficient");
+        friction_list         = prm.get("Friction coefficients");
+        default_bond_strength = prm.get_double("Bond strength");
+        bond_strength_list    = prm.get("Bond strengths");
       }
       prm.leave_subsection();
     }
 
 
+    namespace
+    {
+      /**
+       * A symmetric table over pairs of materials: @p default_value, with
+       * the pairs listed in @p list ('a : b : value', comma separated)
+       * replaced; @p entry names the parameter in errors.
+       */
+      std::vector<std::vector<double>>
+      material_pair_table(const Materials   &materials,
+                          const double       default_value,
+                          const std::string &list,
+                          const std::string &entry,
+                          const std::string &value_name)
+      {
+        const unsigned int               n = materials.materials.size();
+        std::vector<std::vector<double>> table(
+          n, std::vector<double>(n, default_value));
+        for (const std::string &item : Utilities::split_string_list(list, ','))
+          {
+            const std::vector<std::string> parts =
+              Utilities::split_string_list(item, ':');
+            require(parts.size() == 3,
+                    entry,
+                    item,
+                    "each item must read 'material_a : material_b : " +
+                      value_name + "'.");
+            const unsigned int a     = materials.index(parts[0], entry);
+            const unsigned int b     = materials.index(parts[1], entry);
+            double             value = -1;
+            try
+              {
+                value = Utilities::string_to_double(parts[2]);
+              }
+            catch (...)
+              {}
+            require(value >= 0,
+                    entry,
+                    item,
+                    value_name + " must be a number >= 0.");
+            table[a][b] = table[b][a] = value;
+          }
+        return table;
+      }
+    } // namespace
+
+
     void
     Contact::resolve(const Materials &materials)
     {
-      const unsigned int n = materials.materials.size();
-      friction.assign(n, std::vector<double>(n, default_friction));
-      const std::string entry = "Contact/Friction coefficients";
-      for (const std::string &item :
-           Utilities::split_string_list(friction_list, ','))
-        {
-          const std::vector<std::string> parts =
-            Utilities::split_string_list(item, ':');
-          require(parts.size() == 3,
-                  entry,
-                  item,
-                  "each item must read 'material_a : material_b : mu'.");
-          const unsigned int a  = materials.index(parts[0], entry);
-          const unsigned int b  = materials.index(parts[1], entry);
-          double             mu = -1;
-          try
-            {
-              mu = Utilities::string_to_double(parts[2]);
-            }
-          catch (...)
-            {}
-          require(mu >= 0, entry, item, "mu must be a number >= 0.");
-          friction[a][b] = friction[b][a] = mu;
-        }
+      friction      = material_pair_table(materials,
+                                     default_friction,
+                                     friction_list,
+                                     "Contact/Friction coefficients",
+                                     "mu");
+      bond_strength = material_pair_table(materials,
+                                          default_bond_strength,
+                                          bond_strength_list,
+                                          "Contact/Bond strengths",
+                                          "sigma_bond");
+    }
+
+
+    bool
+    Contact::bonding() const
+    {
+      for (const auto &row : bond_strength)
+        for (const double s : row)
+          if (s > 0)
+            return true;
+      return false;
     }
   } // namespace parameters
 } // namespace gmpm

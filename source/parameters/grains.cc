@@ -1,5 +1,8 @@
+#include <gmpm/grains/packings.h>
 #include <gmpm/parameters/grains.h>
 #include <gmpm/parameters/pattern_tools.h>
+
+#include <deal.II/base/function_parser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +46,16 @@ namespace gmpm
                         vector_text<dim>("0"),
                         vector_pattern<dim>(),
                         "Initial velocity of the grain (m/s).");
+      prm.declare_entry("Prescribed velocity",
+                        "",
+                        Patterns::Anything(),
+                        "Empty: a free, deformable grain. Otherwise the "
+                        "grain is a rigid body moving with this velocity "
+                        "(m/s), one function of the time t (s) per "
+                        "component separated by ';' (e.g. '0; "
+                        "-10*min(t/1.2e-7, 1)'), e.g. a piston that loads "
+                        "other grains through contact; 'Velocity' is then "
+                        "ignored.");
     }
 
 
@@ -53,10 +66,29 @@ namespace gmpm
       shape  = prm.get("Shape") == "disk" ? GrainShape::disk : GrainShape::box;
       center = get_point<dim>(prm, "Center");
       radius = prm.get_double("Radius");
-      lower_corner = get_point<dim>(prm, "Lower corner");
-      upper_corner = get_point<dim>(prm, "Upper corner");
-      material     = prm.get("Material");
-      velocity     = get_vector<dim>(prm, "Velocity");
+      lower_corner        = get_point<dim>(prm, "Lower corner");
+      upper_corner        = get_point<dim>(prm, "Upper corner");
+      material            = prm.get("Material");
+      velocity            = get_vector<dim>(prm, "Velocity");
+      prescribed_velocity = prm.get("Prescribed velocity");
+      if (!prescribed_velocity.empty())
+        {
+          try
+            {
+              FunctionParser<1> f(dim);
+              f.initialize("t", prescribed_velocity, {});
+              for (unsigned int d = 0; d < dim; ++d)
+                velocity[d] = f.value(Point<1>(0.), d);
+            }
+          catch (...)
+            {
+              require(false,
+                      path + "/Prescribed velocity",
+                      prescribed_velocity,
+                      "must be " + std::to_string(dim) +
+                        " functions of t separated by ';'.");
+            }
+        }
       if (shape == GrainShape::disk)
         require(radius > 0,
                 path + "/Radius",
@@ -147,22 +179,29 @@ namespace gmpm
     bool
     Grain<dim>::overlaps(const Grain<dim> &other) const
     {
+      // Touching shapes (e.g. a stacked column of disks) do not overlap:
+      // overlaps are measured with a relative tolerance of 1e-9.
+      const double tolerance =
+        1e-9 * std::max(bounding_box().second.distance(bounding_box().first),
+                        other.bounding_box().second.distance(
+                          other.bounding_box().first));
       if (shape == GrainShape::disk && other.shape == GrainShape::disk)
-        return center.distance(other.center) < radius + other.radius;
+        return center.distance(other.center) <
+               radius + other.radius - tolerance;
       if (shape == GrainShape::box && other.shape == GrainShape::box)
         {
           for (unsigned int d = 0; d < dim; ++d)
-            if (upper_corner[d] <= other.lower_corner[d] ||
-                other.upper_corner[d] <= lower_corner[d])
+            if (upper_corner[d] <= other.lower_corner[d] + tolerance ||
+                other.upper_corner[d] <= lower_corner[d] + tolerance)
               return false;
           return true;
         }
       const Grain<dim> &disk = (shape == GrainShape::disk) ? *this : other;
       const Grain<dim> &box  = (shape == GrainShape::disk) ? other : *this;
-      return distance_square_to_box(disk.center,
-                                    box.lower_corner,
-                                    box.upper_corner) <
-             disk.radius * disk.radius;
+      return std::sqrt(distance_square_to_box(disk.center,
+                                              box.lower_corner,
+                                              box.upper_corner)) <
+             disk.radius - tolerance;
     }
 
 
@@ -175,9 +214,9 @@ namespace gmpm
       {
         prm.declare_entry("Number of grains",
                           "1",
-                          Patterns::Integer(1),
+                          Patterns::Integer(0),
                           "How many subsections 'Grain 1', 'Grain 2', ... "
-                          "follow.");
+                          "follow (0 with a 'Grain set').");
         prm.declare_entry("Points per cell",
                           "2",
                           Patterns::Integer(1),
@@ -190,6 +229,7 @@ namespace gmpm
             Grain<dim>::declare_parameters(prm);
             prm.leave_subsection();
           }
+        GrainSet<dim>::declare_parameters(prm);
       }
       prm.leave_subsection();
     }
@@ -204,6 +244,7 @@ namespace gmpm
         points_per_cell      = prm.get_integer("Points per cell");
         const unsigned int n = prm.get_integer("Number of grains");
         grains.resize(n);
+        n_listed = n;
         for (unsigned int g = 0; g < n; ++g)
           {
             const std::string section = "Grain " + std::to_string(g + 1);
@@ -211,11 +252,223 @@ namespace gmpm
             grains[g].parse_parameters(prm, "Grains/" + section);
             prm.leave_subsection();
           }
+        grain_set.parse_parameters(prm);
+        const std::vector<Grain<dim>> set = grain_set.grains();
+        grains.insert(grains.end(), set.begin(), set.end());
+        require(!grains.empty(),
+                "Grains/Number of grains",
+                "0",
+                "there must be grains: list some or define a 'Grain set'.");
       }
       prm.leave_subsection();
     }
 
 
+    template <int dim>
+    void
+    GrainSet<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Grain set");
+      {
+        prm.declare_entry(
+          "Type",
+          "none",
+          Patterns::Selection("none|file|hexagonal packing|random packing"),
+          "Disks added after the listed grains: none; file = read from "
+          "'File'; hexagonal packing = monodisperse rows of disks of "
+          "'Radius' in the box, spacing 2 Radius + Gap, the first disk in "
+          "the lower left corner (2D); random packing = sequential random "
+          "addition of disks with radii uniform in [Minimum radius, Maximum "
+          "radius] in the box, 'Gap' apart, until 'Number of disks' or 'Fill "
+          "fraction' is reached.");
+        prm.declare_entry("File",
+                          "",
+                          Patterns::Anything(),
+                          "CSV file (path relative to the working directory), "
+                          "one disk per line: x, y, radius, material, v_x, "
+                          "v_y (m, m, m, name, m/s, m/s; in 3D x, y, z, "
+                          "radius, material, v_x, v_y, v_z). Lines starting "
+                          "with '#' and a header line are skipped.");
+        prm.declare_entry("Lower corner",
+                          vector_text<dim>("0"),
+                          vector_pattern<dim>(),
+                          "Lower corner of the box that holds a packing (m).");
+        prm.declare_entry("Upper corner",
+                          vector_text<dim>("1"),
+                          vector_pattern<dim>(),
+                          "Upper corner of the box that holds a packing (m).");
+        prm.declare_entry("Radius",
+                          "0.1",
+                          Patterns::Double(0),
+                          "Disk radius of a hexagonal packing (m).");
+        prm.declare_entry("Hexagonal orientation",
+                          "rows",
+                          Patterns::Selection("rows|columns"),
+                          "rows: rows of touching disks along x, every other "
+                          "row shifted by a radius; columns: the same with "
+                          "columns along y (e.g. for walls at the left and "
+                          "right sides).");
+        prm.declare_entry("Minimum radius",
+                          "0.05",
+                          Patterns::Double(0),
+                          "Smallest disk radius of a random packing (m).");
+        prm.declare_entry("Maximum radius",
+                          "0.1",
+                          Patterns::Double(0),
+                          "Largest disk radius of a random packing (m).");
+        prm.declare_entry("Number of disks",
+                          "0",
+                          Patterns::Integer(0),
+                          "Random packing: stop at this many disks (0: stop "
+                          "at the fill fraction only).");
+        prm.declare_entry("Fill fraction",
+                          "0",
+                          Patterns::Double(0, 0.9),
+                          "Random packing: stop when the disks cover this "
+                          "fraction of the box (-) (0: stop at the number of "
+                          "disks only).");
+        prm.declare_entry("Seed",
+                          "1",
+                          Patterns::Integer(0),
+                          "Seed of the random packing (std::mt19937): the "
+                          "same seed gives the same packing.");
+        prm.declare_entry("Gap",
+                          "0",
+                          Patterns::Double(0),
+                          "Least distance between the surfaces of two disks "
+                          "of a packing (m); 0: disks may touch.");
+        prm.declare_entry("Material",
+                          "grain",
+                          Patterns::Anything(),
+                          "Material of the packed disks (a name in "
+                          "Materials; a CSV file names its own).");
+        prm.declare_entry("Velocity",
+                          vector_text<dim>("0"),
+                          vector_pattern<dim>(),
+                          "Initial velocity of the packed disks (m/s).");
+      }
+      prm.leave_subsection();
+    }
+
+
+    template <int dim>
+    void
+    GrainSet<dim>::parse_parameters(ParameterHandler &prm)
+    {
+      const std::string path = "Grains/Grain set/";
+      prm.enter_subsection("Grain set");
+      {
+        const std::string t = prm.get("Type");
+        type                = t == "none"              ? GrainSetType::none :
+                              t == "file"              ? GrainSetType::file :
+                              t == "hexagonal packing" ? GrainSetType::hexagonal_packing :
+                                                         GrainSetType::random_packing;
+        file                = prm.get("File");
+        lower_corner        = get_point<dim>(prm, "Lower corner");
+        upper_corner        = get_point<dim>(prm, "Upper corner");
+        radius              = prm.get_double("Radius");
+        columns             = prm.get("Hexagonal orientation") == "columns";
+        min_radius          = prm.get_double("Minimum radius");
+        max_radius          = prm.get_double("Maximum radius");
+        count               = prm.get_integer("Number of disks");
+        fill                = prm.get_double("Fill fraction");
+        seed                = prm.get_integer("Seed");
+        gap                 = prm.get_double("Gap");
+        material            = prm.get("Material");
+        velocity            = get_vector<dim>(prm, "Velocity");
+        if (type == GrainSetType::file)
+          require(!file.empty(), path + "File", file, "must name a CSV file.");
+        if (type == GrainSetType::hexagonal_packing ||
+            type == GrainSetType::random_packing)
+          for (unsigned int d = 0; d < dim; ++d)
+            require(upper_corner[d] > lower_corner[d],
+                    path + "Upper corner",
+                    prm.get("Upper corner"),
+                    "each coordinate must exceed that of the lower corner (" +
+                      prm.get("Lower corner") + ").");
+        if (type == GrainSetType::hexagonal_packing)
+          {
+            require(dim == 2, path + "Type", t, "is 2D only.");
+            require(radius > 0,
+                    path + "Radius",
+                    to_text(radius),
+                    "must be > 0.");
+          }
+        if (type == GrainSetType::random_packing)
+          {
+            require(min_radius > 0,
+                    path + "Minimum radius",
+                    to_text(min_radius),
+                    "must be > 0.");
+            require(max_radius >= min_radius,
+                    path + "Maximum radius",
+                    to_text(max_radius),
+                    "must be >= the minimum radius.");
+            require(count > 0 || fill > 0,
+                    path + "Number of disks",
+                    "0",
+                    "a random packing needs a number of disks or a fill "
+                    "fraction.");
+            for (unsigned int d = 0; d < dim; ++d)
+              require(upper_corner[d] - lower_corner[d] > 2 * max_radius,
+                      path + "Upper corner",
+                      prm.get("Upper corner"),
+                      "the box must be wider than a disk of the maximum "
+                      "radius.");
+          }
+      }
+      prm.leave_subsection();
+    }
+
+
+    template <int dim>
+    std::vector<Grain<dim>>
+    GrainSet<dim>::grains() const
+    {
+      std::vector<Disk<dim>> disks;
+      if (type == GrainSetType::file)
+        disks = read_disks<dim>(file);
+      else if (type == GrainSetType::random_packing)
+        disks = random_packing<dim>(lower_corner,
+                                    upper_corner,
+                                    min_radius,
+                                    max_radius,
+                                    count,
+                                    fill,
+                                    gap,
+                                    seed);
+      else if (type == GrainSetType::hexagonal_packing)
+        if constexpr (dim == 2)
+          disks =
+            hexagonal_packing(lower_corner, upper_corner, radius, gap, columns);
+
+      std::vector<Grain<dim>> set(disks.size());
+      for (unsigned int i = 0; i < disks.size(); ++i)
+        {
+          set[i].shape  = GrainShape::disk;
+          set[i].center = disks[i].center;
+          set[i].radius = disks[i].radius;
+          set[i].material =
+            disks[i].material.empty() ? material : disks[i].material;
+          set[i].velocity =
+            type == GrainSetType::file ? disks[i].velocity : velocity;
+        }
+      return set;
+    }
+
+
+    template <int dim>
+    std::string
+    Grains<dim>::path(const unsigned int g) const
+    {
+      return g < n_listed ?
+               "Grains/Grain " + std::to_string(g + 1) :
+               "Grains/Grain set, disk " + std::to_string(g - n_listed + 1);
+    }
+
+
+    template struct GrainSet<2>;
+    template struct GrainSet<3>;
     template struct Grain<2>;
     template struct Grain<3>;
     template struct Grains<2>;

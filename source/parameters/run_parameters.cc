@@ -40,7 +40,7 @@ namespace gmpm
       prm.declare_entry("Number of materials", "1", Patterns::Integer(1));
       prm.leave_subsection();
       prm.enter_subsection("Grains");
-      prm.declare_entry("Number of grains", "1", Patterns::Integer(1));
+      prm.declare_entry("Number of grains", "1", Patterns::Integer(0));
       prm.leave_subsection();
       prm.parse_input(filename, "", true);
 
@@ -115,7 +115,7 @@ namespace gmpm
       for (unsigned int g = 0; g < grains.grains.size(); ++g)
         {
           const Grain<dim> &grain = grains.grains[g];
-          const std::string path  = "Grains/Grain " + std::to_string(g + 1);
+          const std::string path  = grains.path(g);
           grain_material[g] =
             materials.index(grain.material, path + "/Material");
 
@@ -130,7 +130,7 @@ namespace gmpm
             require(!grain.overlaps(grains.grains[h]),
                     path,
                     grain.describe(),
-                    "overlaps grain " + std::to_string(h + 1) + " (" +
+                    "overlaps " + grains.path(h) + " (" +
                       grains.grains[h].describe() + ") at t = 0.");
         }
     }

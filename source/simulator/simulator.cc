@@ -61,11 +61,19 @@ namespace gmpm
       columns.push_back(
         {"normal_contact_work",
          "work of the normal contact corrections so far, Eq. (79); zero "
-         "without volume weighting (J; J/m)"});
+         "without volume weighting, unless moving walls or driven grains "
+         "push (J; J/m)"});
       columns.push_back(
         {"friction_dissipation",
          "energy dissipated by grain-grain and wall friction so far, minus "
          "Eq. (82), >= 0 (J; J/m)"});
+      columns.push_back(
+        {"bond_work",
+         "work of the corrections holding bonded grains together so far "
+         "(J; J/m)"});
+      columns.push_back({"bonded_pairs", "pairs of grains bonded now"});
+      columns.push_back(
+        {"debonded_pairs", "pairs whose bond broke so far, Eq. (12)"});
       columns.push_back(
         {"grain_dofs",
          "DoFs of all grains' velocity fields (footprints only)"});
@@ -83,24 +91,32 @@ namespace gmpm
     , communicator(communicator)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
     , timer(communicator, pcout, TimerOutput::summary, TimerOutput::wall_times)
-    , grid(parameters.geometry, communicator)
+    , grid(parameters.geometry,
+           communicator,
+           parameters.boundary.periodic_directions())
     , grid_nodes(grid)
     , materials(create_materials<dim>(parameters.materials))
     , points(grid)
     , transfer(grid, points, materials, parameters.grain_material)
+    , prescribed_motion(parameters.grains)
     , contact(parameters.grains.grains.size() > 1 ?
                 std::make_unique<GrainContact<dim>>(grid_nodes,
                                                     parameters.contact,
-                                                    parameters.grain_material) :
+                                                    parameters.grain_material,
+                                                    prescribed_motion) :
                 nullptr)
-    , walls(parameters.boundary.wall_friction)
-    , integrator(transfer, contact.get(), walls, parameters.time.gravity)
+    , walls(parameters.boundary)
+    , integrator(transfer,
+                 contact.get(),
+                 walls,
+                 prescribed_motion,
+                 parameters.time.gravity)
   {
     grain_fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
     grain_fe.push_back(FE_Nothing<dim>(dim));
     for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
       grains.push_back(std::make_unique<GrainField<dim>>(
-        grid, grain_fe, grid_nodes, prm.boundary));
+        grid, grain_fe, grid_nodes, prm.boundary, prm.contact.bonding()));
 
     points.seed(prm.grains, prm.materials, prm.grain_material);
 
@@ -164,13 +180,17 @@ namespace gmpm
                                        double(
                                          report.grain_contact.n_contact_nodes),
                                        accumulated_contact.normal_work,
-                                       accumulated_contact.friction_work};
+                                       accumulated_contact.friction_work,
+                                       accumulated_contact.bond_work};
     std::vector<double>       sums(local.size());
     Utilities::MPI::sum(local, communicator, sums);
     row.push_back(sums[0]);
     row.push_back(sums[1]);
     row.push_back(sums[2]);
     row.push_back(-sums[3]);
+    row.push_back(sums[4]);
+    row.push_back(contact ? contact->n_bonded_pairs() : 0.);
+    row.push_back(contact ? contact->n_debonded_pairs() : 0.);
     double dofs = 0, rebuilds = 0;
     for (const auto &grain : grains)
       {
@@ -275,6 +295,8 @@ namespace gmpm
     if (time + dt > end_time - time_eps)
       dt = end_time - time;
     StepReport report;
+    walls.set_time(time + dt);
+    prescribed_motion.set_time(time + dt);
     {
       TimerOutput::Scope t(timer, "explicit step");
       report = integrator.step(dt, grains);
@@ -283,6 +305,7 @@ namespace gmpm
       report.grain_contact.normal_work + report.walls.normal_work;
     accumulated_contact.friction_work +=
       report.grain_contact.friction_work + report.walls.friction_work;
+    accumulated_contact.bond_work += report.grain_contact.bond_work;
     time += dt;
     ++step;
     const bool finished =

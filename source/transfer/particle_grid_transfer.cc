@@ -5,6 +5,7 @@
 
 #include <deal.II/fe/fe_q.h>
 
+#include <array>
 #include <cmath>
 
 namespace gmpm
@@ -145,10 +146,7 @@ namespace gmpm
             vectors.push_back(&grain->point_volume());
           }
         for (auto *v : vectors)
-          {
-            v->compress(VectorOperation::add);
-            v->update_ghost_values();
-          }
+          grain->assemble(*v);
         grain->velocity_from_momentum(grain->momentum(), grain->velocity());
       }
   }
@@ -188,11 +186,18 @@ namespace gmpm
                                                               Grains &grains)
   {
     using PP = PointProperties<dim>;
-    std::vector<double *> force(grains.size());
+    std::vector<double *>                  force(grains.size());
+    std::vector<std::array<double *, dim>> stress(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
         grains[g]->force() = 0;
         force[g]           = grains[g]->force().begin();
+        if (grains[g]->has_stress())
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              grains[g]->stress_row(d) = 0;
+              stress[g][d]             = grains[g]->stress_row(d).begin();
+            }
       }
 
     for (PointCache &c : cache)
@@ -215,10 +220,21 @@ namespace gmpm
             for (unsigned int d = 0; d < dim; ++d)
               f[c.dofs[k * dim + d]] += f_k[d];
           }
+        if (grains[c.grain]->has_stress())
+          for (unsigned int k = 0; k < n_nodes; ++k)
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int e = 0; e < dim; ++e)
+                stress[c.grain][d][c.dofs[k * dim + e]] +=
+                  q[PP::mass] * c.shape_value[k] * sigma[d][e];
       }
 
     for (auto &grain : grains)
-      grain->force().compress(VectorOperation::add);
+      {
+        grain->assemble(grain->force());
+        if (grain->has_stress())
+          for (unsigned int d = 0; d < dim; ++d)
+            grain->assemble(grain->stress_row(d));
+      }
   }
 
 
@@ -251,8 +267,8 @@ namespace gmpm
             }
         for (unsigned int d = 0; d < dim; ++d)
           c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
-        particle->set_location(particle->get_location() +
-                               dt * x_velocity); // Eq. (42)
+        particle->set_location(
+          grid.wrap(particle->get_location() + dt * x_velocity)); // Eq. (42)
       }
     points.sort_into_cells();
   }

@@ -14,6 +14,8 @@ namespace gmpm
     unsigned int n_contact_nodes = 0;
     double       normal_work     = 0;
     double       friction_work   = 0;
+    /** Work of the bond correction (holding bonded grains together). */
+    double bond_work = 0;
 
     ContactLedger &
     operator+=(const ContactLedger &other)
@@ -21,6 +23,7 @@ namespace gmpm
       n_contact_nodes += other.n_contact_nodes;
       normal_work += other.normal_work;
       friction_work += other.friction_work;
+      bond_work += other.bond_work;
       return *this;
     }
   };

@@ -2,11 +2,14 @@
 #define gmpm_contact_grain_contact_h
 
 #include <gmpm/contact/contact_ledger.h>
+#include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/fields/grid_nodes.h>
 #include <gmpm/parameters/contact.h>
 
 #include <memory>
+#include <set>
+#include <utility>
 #include <vector>
 
 namespace gmpm
@@ -30,6 +33,19 @@ namespace gmpm
    * is then removed in proportion to mass, so momentum is conserved exactly
    * at every node, Eq. (11).
    *
+   * A driven grain (PrescribedMotion) acts as an infinitely heavy body: at
+   * a node it shares, its prescribed velocity replaces the centre-of-mass
+   * velocity, only the other grains are corrected, and the reaction goes
+   * to the driver (momentum is then not conserved: the driver is an
+   * external load).
+   *
+   * Bonds: grains of a pair of materials with a bond strength that share
+   * a node at the start are bonded. At a node shared with a grain it is
+   * bonded to, a grain takes the centre-of-mass velocity (no relative
+   * motion), unless its normal traction n.sigma_g.n there, with sigma_g the
+   * mass-weighted nodal stress of the grain, reaches sigma_bond, Eq. (12):
+   * the pair then debonds for good (on every rank, at the end of the step).
+   *
    * Everything is done on momenta (never dividing by a nodal mass), on the
    * nodes where grains meet only.
    */
@@ -41,7 +57,8 @@ namespace gmpm
 
     GrainContact(const GridNodes<dim>            &grid_nodes,
                  const parameters::Contact       &parameters,
-                 const std::vector<unsigned int> &grain_material);
+                 const std::vector<unsigned int> &grain_material,
+                 const PrescribedMotion<dim>     &prescribed_motion);
 
     /**
      * Correct the locally owned entries of each grain's new_momentum()
@@ -51,6 +68,14 @@ namespace gmpm
     ContactLedger
     apply(Grains &grains);
 
+    /** Pairs of grains bonded now (the same on every rank). */
+    unsigned int
+    n_bonded_pairs() const;
+
+    /** Pairs whose bond has broken so far. */
+    unsigned int
+    n_debonded_pairs() const;
+
   private:
     struct Entry
     {
@@ -59,12 +84,48 @@ namespace gmpm
       unsigned int dof;
     };
 
+    /**
+     * Bond the pairs of bondable materials that share a node at the start.
+     * Collective.
+     */
+    void
+    form_bonds();
+
+    /**
+     * Whether the grain of entry begin + k is bonded to another grain at
+     * this node and the bond holds: its normal traction is below
+     * sigma_bond, Eq. (12). A bond that fails is queued to break.
+     */
+    bool
+    bonded_to_node(const Grains         &grains,
+                   const unsigned int    begin,
+                   const unsigned int    end,
+                   const unsigned int    k,
+                   const Tensor<1, dim> &normal);
+
+    /** Break the queued bonds on every rank. Collective. */
+    void
+    break_bonds();
+
+    double
+    bond_strength(const unsigned int a, const unsigned int b) const;
+
+    MPI_Comm
+    communicator() const;
+
     const GridNodes<dim>            &grid_nodes;
     const parameters::Contact       &parameters;
     const std::vector<unsigned int> &grain_material;
+    const PrescribedMotion<dim>     &prescribed_motion;
     /** Scratch: grains with mass per grid node (zero between calls). */
     std::vector<unsigned int> grains_at_node;
     std::vector<Entry>        entries;
+    /** Bonded pairs (smaller grain index first). */
+    std::set<std::pair<unsigned int, unsigned int>> bonds;
+    bool                                            bonds_formed = false;
+    unsigned int                                    n_debonded   = 0;
+    /** Pairs whose bond failed in this step, flattened. */
+    std::vector<unsigned int> broken;
   };
 } // namespace gmpm
 

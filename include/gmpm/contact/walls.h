@@ -3,6 +3,12 @@
 
 #include <gmpm/contact/contact_ledger.h>
 #include <gmpm/fields/grain_field.h>
+#include <gmpm/parameters/boundary.h>
+
+#include <deal.II/base/function_parser.h>
+
+#include <array>
+#include <memory>
 
 namespace gmpm
 {
@@ -19,13 +25,19 @@ namespace gmpm
    *
    * The correction acts on the nodal momentum m_gi v_gi, never dividing by
    * the nodal mass, so nodes of tiny mass at grain edges are harmless.
+   *
+   * An attached wall holds every grain node on it at the wall velocity
+   * (grains bonded to the wall). Wall velocities are functions of time.
    */
   template <int dim>
   class Walls
   {
   public:
-    /** Walls at rest with friction coefficient @p friction (-). */
-    explicit Walls(const double friction);
+    explicit Walls(const parameters::Boundary<dim> &boundary);
+
+    /** Evaluate the wall velocities at time @p time (s). */
+    void
+    set_time(const double time);
 
     /**
      * Apply Eqs. (49)-(54) with phi = 1 to the trial momentum @p momentum
@@ -37,7 +49,9 @@ namespace gmpm
           LinearAlgebra::distributed::Vector<double> &momentum) const;
 
   private:
-    const double friction;
+    const parameters::Boundary<dim>                        &boundary;
+    std::array<std::unique_ptr<FunctionParser<1>>, 2 * dim> velocity_functions;
+    std::array<Tensor<1, dim>, 2 * dim>                     velocity;
   };
 } // namespace gmpm
 

@@ -2,6 +2,7 @@
 #define gmpm_fields_grain_field_h
 
 #include <gmpm/fields/grid_nodes.h>
+#include <gmpm/fields/periodic_nodes.h>
 #include <gmpm/grid/background_grid.h>
 #include <gmpm/parameters/boundary.h>
 
@@ -53,11 +54,15 @@ namespace gmpm
       unsigned int side;
     };
 
-    /** @p fe_collection holds FE_Q(1)^dim (index 0) and FE_Nothing (1). */
+    /**
+     * @p fe_collection holds FE_Q(1)^dim (index 0) and FE_Nothing (1);
+     * @p with_stress allocates the nodal stress used by bonds.
+     */
     GrainField(const BackgroundGrid<dim>       &grid,
                const hp::FECollection<dim>     &fe_collection,
                const GridNodes<dim>            &grid_nodes,
-               const parameters::Boundary<dim> &boundary);
+               const parameters::Boundary<dim> &boundary,
+               const bool                       with_stress = false);
 
     /** Whether the locally owned cell @p cell is in the footprint. */
     bool
@@ -74,6 +79,14 @@ namespace gmpm
     /** Local indices of the DoFs of a footprint cell (node-major). */
     const unsigned int *
     cell_dofs(const unsigned int active_cell_index) const;
+
+    /**
+     * Finish a particle-to-grid sum into @p v: add the contributions of
+     * other ranks and of periodic images; ghosts are then up to date.
+     * Collective.
+     */
+    void
+    assemble(Vector &v) const;
 
     /** Set every nodal vector to zero before a transfer. */
     void
@@ -104,6 +117,17 @@ namespace gmpm
     point_volume();
     const Vector &
     point_volume() const;
+    /** Whether the nodal stress is allocated. */
+    bool
+    has_stress() const;
+    /**
+     * Row @p d of sum_p m_p s_ip sigma_p at the nodes (divide by the mass
+     * for the grain's stress at the node, used in Eq. (12)).
+     */
+    Vector &
+    stress_row(const unsigned int d);
+    const Vector &
+    stress_row(const unsigned int d) const;
     /** Grid velocity v_gi^0 = momentum / mass, Eq. (36) (lumped). */
     Vector &
     velocity();
@@ -120,7 +144,8 @@ namespace gmpm
 
     /**
      * Set @p v = @p p / mass on owned and ghost entries (zero where the
-     * mass is zero); @p p must have up-to-date ghosts.
+     * mass is zero, except on periodic images, which take the velocity of
+     * their node); @p p must have up-to-date ghosts. Collective.
      */
     void
     velocity_from_momentum(const Vector &p, Vector &v) const;
@@ -158,16 +183,19 @@ namespace gmpm
     std::vector<unsigned int> cell_dof_table;
     std::vector<WallDof>      walls;
     std::vector<unsigned int> grid_index;
+    PeriodicNodes<dim>        periodic_nodes;
 
-    Vector       nodal_mass;
-    Vector       nodal_momentum;
-    Vector       nodal_force;
-    Vector       nodal_velocity;
-    Vector       nodal_mass_gradient;
-    Vector       nodal_point_volume;
-    Vector       nodal_new_momentum;
-    Vector       nodal_new_velocity;
-    unsigned int rebuild_count;
+    Vector nodal_mass;
+    Vector nodal_momentum;
+    Vector nodal_force;
+    Vector nodal_velocity;
+    Vector nodal_mass_gradient;
+    Vector nodal_point_volume;
+    Vector nodal_new_momentum;
+    Vector nodal_new_velocity;
+    /** Empty unless constructed with_stress. */
+    std::vector<Vector> nodal_stress;
+    unsigned int        rebuild_count;
   };
 
 

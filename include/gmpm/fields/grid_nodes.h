@@ -1,6 +1,7 @@
 #ifndef gmpm_fields_grid_nodes_h
 #define gmpm_fields_grid_nodes_h
 
+#include <gmpm/fields/periodic_nodes.h>
 #include <gmpm/grid/background_grid.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -70,11 +71,12 @@ namespace gmpm
     center_of_mass_velocity() const;
 
   private:
-    FESystem<dim>   finite_element;
-    DoFHandler<dim> dofs;
-    Vector          total_mass;
-    Vector          total_momentum;
-    Vector          volume;
+    FESystem<dim>      finite_element;
+    DoFHandler<dim>    dofs;
+    Vector             total_mass;
+    Vector             total_momentum;
+    Vector             volume;
+    PeriodicNodes<dim> periodic_nodes;
   };
 } // namespace gmpm
 

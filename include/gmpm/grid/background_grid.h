@@ -10,6 +10,7 @@
 
 #include <deal.II/fe/mapping_cartesian.h>
 
+#include <array>
 #include <mpi.h>
 
 namespace gmpm
@@ -24,13 +25,27 @@ namespace gmpm
    * The coarse mesh is the largest power-of-two coarsening of the requested
    * cells, refined globally back to them, so that coarse levels exist for
    * multilevel methods.
+   *
+   * In a periodic direction the two sides are one: p4est knows the faces
+   * match (ghost cells across them), the vertex neighbourhood wraps around,
+   * and wrap() maps a position back into the domain.
    */
   template <int dim>
   class BackgroundGrid
   {
   public:
     BackgroundGrid(const parameters::Geometry<dim> &geometry,
-                   const MPI_Comm                   communicator);
+                   const MPI_Comm                   communicator,
+                   const std::array<bool, dim>     &periodic = {});
+
+    /** Whether direction @p d is periodic. */
+    bool
+    is_periodic(const unsigned int d) const;
+
+    /** @p x moved by whole domain lengths into [lower, upper) in every
+     *  periodic direction. */
+    Point<dim>
+    wrap(const Point<dim> &x) const;
 
     const parallel::distributed::Triangulation<dim> &
     triangulation() const;
@@ -59,6 +74,9 @@ namespace gmpm
     parallel::distributed::Triangulation<dim> tria;
     MappingCartesian<dim>                     cartesian_mapping;
     Tensor<1, dim>                            h;
+    Point<dim>                                lower;
+    Point<dim>                                upper;
+    std::array<bool, dim>                     periodic;
 
     /** Compressed rows of vertex_neighbourhood(). */
     std::vector<unsigned int> neighbourhood_start;

@@ -2,6 +2,7 @@
 #define gmpm_integrators_explicit_leapfrog_h
 
 #include <gmpm/contact/grain_contact.h>
+#include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
@@ -25,7 +26,7 @@ namespace gmpm
    *    the grid velocity v^0, and the internal force;
    * 2. trial momentum m v~^1 = m v^0 + dt (f_int + m g), Eq. (47) with f = 0;
    * 3. contact between grains, then walls, fix the normal approach and
-   *    friction, Eqs. (49)-(55) with phi = 1;
+   *    friction, Eqs. (49)-(55) with phi = 1; driven grains take m v(t+dt);
    * 4. particles take the velocity increment (43) and move with v^1 (42).
    */
   template <int dim>
@@ -35,20 +36,22 @@ namespace gmpm
     using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
 
     /** @p contact may be null (a single grain needs none). */
-    ExplicitLeapfrog(ParticleGridTransfer<dim> &transfer,
-                     GrainContact<dim>         *contact,
-                     const Walls<dim>          &walls,
-                     const Tensor<1, dim>      &gravity);
+    ExplicitLeapfrog(ParticleGridTransfer<dim>   &transfer,
+                     GrainContact<dim>           *contact,
+                     const Walls<dim>            &walls,
+                     const PrescribedMotion<dim> &prescribed_motion,
+                     const Tensor<1, dim>        &gravity);
 
     /** Advance by @p dt. */
     StepReport
     step(const double dt, Grains &grains);
 
   private:
-    ParticleGridTransfer<dim> &transfer;
-    GrainContact<dim>         *contact;
-    const Walls<dim>          &walls;
-    const Tensor<1, dim>       gravity;
+    ParticleGridTransfer<dim>   &transfer;
+    GrainContact<dim>           *contact;
+    const Walls<dim>            &walls;
+    const PrescribedMotion<dim> &prescribed_motion;
+    const Tensor<1, dim>         gravity;
   };
 } // namespace gmpm
 

@@ -14,11 +14,17 @@ namespace gmpm
 
     enum class BoundaryType
     {
-      /** Rigid, frictionless, at rest: stops the normal approach of a grain
-       *  and lets it leave freely, Eqs. (49)-(51). */
+      /** Rigid wall with a prescribed velocity: stops the normal approach of
+       *  a grain (with Coulomb friction) and lets it leave freely,
+       *  Eqs. (49)-(54). */
       wall,
+      /** Rigid wall to which grains stick: grain nodes on it move with the
+       *  wall (grains bonded to the wall, Section 8.5). */
+      attached_wall,
       /** Nothing: material that crosses it leaves the run. */
-      open
+      open,
+      /** Joined to the opposite side (which is periodic too). */
+      periodic
     };
 
     /**
@@ -30,6 +36,8 @@ namespace gmpm
     struct Boundary
     {
       std::array<BoundaryType, 2 * dim> sides;
+      /** Wall velocity of each side as 'v_x; v_y' functions of t (m/s). */
+      std::array<std::string, 2 * dim> wall_velocity;
       /** Coulomb coefficient between grains and walls (-). */
       double wall_friction;
 
@@ -37,6 +45,10 @@ namespace gmpm
       declare_parameters(ParameterHandler &prm);
       void
       parse_parameters(ParameterHandler &prm);
+
+      /** Whether each direction is periodic. */
+      std::array<bool, dim>
+      periodic_directions() const;
 
       /** "Left", "Right", "Bottom", "Top", "Front", "Back". */
       static std::string

@@ -25,15 +25,28 @@ namespace gmpm
       std::string friction_list;
       /** mu between material a and b, filled by resolve(). */
       std::vector<std::vector<double>> friction;
+      /** sigma_bond of pairs not listed (Pa); 0 means no bond. */
+      double default_bond_strength;
+      /** Text of "Bond strengths" until resolve() is called. */
+      std::string bond_strength_list;
+      /** sigma_bond between material a and b (Pa), filled by resolve(). */
+      std::vector<std::vector<double>> bond_strength;
 
       static void
       declare_parameters(ParameterHandler &prm);
       void
       parse_parameters(ParameterHandler &prm);
 
-      /** Build the friction table; throws naming an unknown material. */
+      /**
+       * Build the friction and bond tables; throws naming an unknown
+       * material.
+       */
       void
       resolve(const Materials &materials);
+
+      /** Whether some pair of materials bonds (after resolve()). */
+      bool
+      bonding() const;
     };
   } // namespace parameters
 } // namespace gmpm

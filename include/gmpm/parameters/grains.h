@@ -35,6 +35,11 @@ namespace gmpm
       std::string material;
       /** Initial velocity (m/s). */
       Tensor<1, dim> velocity;
+      /**
+       * Empty for a free grain; else 'v_x; v_y' functions of t (m/s): the
+       * grain is a rigid body driven with that velocity (e.g. a piston).
+       */
+      std::string prescribed_velocity;
 
       static void
       declare_parameters(ParameterHandler &prm);
@@ -55,18 +60,69 @@ namespace gmpm
       overlaps(const Grain<dim> &other) const;
     };
 
+    enum class GrainSetType
+    {
+      none,
+      file,
+      hexagonal_packing,
+      random_packing
+    };
+
+    /**
+     * Subsection "Grains/Grain set": disks added to the listed grains, read
+     * from a CSV file or generated as a packing in a box.
+     */
+    template <int dim>
+    struct GrainSet
+    {
+      GrainSetType type;
+      std::string  file;
+      Point<dim>   lower_corner;
+      Point<dim>   upper_corner;
+      /** Hexagonal packing: disk radius (m); columns along y, not rows. */
+      double radius;
+      bool   columns;
+      /** Random packing: radius range (m), count, fill, seed. */
+      double       min_radius;
+      double       max_radius;
+      unsigned int count;
+      double       fill;
+      unsigned int seed;
+      /** Least distance between disks (m). */
+      double         gap;
+      std::string    material;
+      Tensor<1, dim> velocity;
+
+      static void
+      declare_parameters(ParameterHandler &prm);
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      /** The disks of the set, as grains. */
+      std::vector<Grain<dim>>
+      grains() const;
+    };
+
     /** Subsection "Grains": the list of grains and how they are seeded. */
     template <int dim>
     struct Grains
     {
       /** k for a regular k x k (x k) sub-grid of seed points per cell. */
-      unsigned int            points_per_cell;
+      unsigned int points_per_cell;
+      /** The listed grains, then those of the grain set. */
       std::vector<Grain<dim>> grains;
+      /** How many of grains are listed ('Grain N' subsections). */
+      unsigned int  n_listed;
+      GrainSet<dim> grain_set;
 
       static void
       declare_parameters(ParameterHandler &prm, const unsigned int n_grains);
       void
       parse_parameters(ParameterHandler &prm);
+
+      /** "Grains/Grain N" or "Grains/Grain set, disk M" of grain @p g. */
+      std::string
+      path(const unsigned int g) const;
     };
   } // namespace parameters
 } // namespace gmpm

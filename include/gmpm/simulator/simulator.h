@@ -109,6 +109,7 @@ namespace gmpm
     MaterialPoints<dim>                              points;
     std::vector<std::unique_ptr<GrainField<dim>>>    grains;
     ParticleGridTransfer<dim>                        transfer;
+    PrescribedMotion<dim>                            prescribed_motion;
     std::unique_ptr<GrainContact<dim>>               contact;
     Walls<dim>                                       walls;
     ExplicitLeapfrog<dim>                            integrator;

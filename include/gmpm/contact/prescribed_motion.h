@@ -1,0 +1,56 @@
+#ifndef gmpm_contact_prescribed_motion_h
+#define gmpm_contact_prescribed_motion_h
+
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/parameters/grains.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/tensor.h>
+
+#include <memory>
+#include <vector>
+
+namespace gmpm
+{
+  /**
+   * Grains that are rigid bodies with a prescribed velocity v(t) (pistons,
+   * moving walls that travel through the grid). Other grains meet them
+   * through the contact algorithm, with the prescribed velocity in place of
+   * the centre-of-mass velocity where a driven grain has mass (Section 2:
+   * imposed boundary conditions enter "through the contact force by
+   * specifying v").
+   */
+  template <int dim>
+  class PrescribedMotion
+  {
+  public:
+    explicit PrescribedMotion(const parameters::Grains<dim> &grains);
+
+    /** Whether any grain is driven. */
+    bool
+    any() const;
+
+    bool
+    is_driven(const unsigned int grain) const;
+
+    /** Evaluate the prescribed velocities at time @p time (s). */
+    void
+    set_time(const double time);
+
+    /** v(t) of a driven grain at the time of the last set_time(). */
+    const Tensor<1, dim> &
+    velocity(const unsigned int grain) const;
+
+    /** Set the owned entries of @p momentum of driven @p grain to m v(t). */
+    void
+    impose(const unsigned int                          grain,
+           const GrainField<dim>                      &field,
+           LinearAlgebra::distributed::Vector<double> &momentum) const;
+
+  private:
+    std::vector<std::unique_ptr<FunctionParser<1>>> functions;
+    std::vector<Tensor<1, dim>>                     velocities;
+  };
+} // namespace gmpm
+
+#endif
