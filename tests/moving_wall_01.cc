@@ -1,9 +1,10 @@
 // A moving attached wall: an elastic box touching the right side, which is
-// an 'attached wall' sliding up at V. The grain nodes on the wall move with
-// it (no slip), so the column of points next to the wall follows it (they
-// take 3/4 of the wall velocity by interpolation from a cell whose other
-// nodes lag), and the shear drags the whole box up. With a plain
-// frictionless wall sliding at V the box does not move at all.
+// an 'attached wall' sliding up with a velocity ramped linearly to V over
+// 0.5 s. The wall carries the box: every point moves with the wall
+// velocity, and the box rises by the integral of it, V (t - 0.25 s) (to
+// 1 %: positions advance with the end-of-step velocity). A second box away
+// from the wall is not attached and stays at rest. With a plain
+// frictionless wall sliding the same way the box does not move at all.
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -15,13 +16,14 @@
 
 namespace
 {
-  constexpr double V = 0.01, T = 1.5, h = 0.05;
+  constexpr double V = 0.01, T = 1.5;
   using PP = gmpm::PointProperties<2>;
 
   struct Outcome
   {
-    double wall_column_rise; // mean rise of the points next to the wall (m)
-    double centroid_rise;    // rise of the centroid (m)
+    double velocity_error; // max |v_p - V| over the wall box's points (m/s)
+    double centroid_rise;  // rise of the wall box's centroid (m)
+    double other_speed;    // max |v_p| of the other box (m/s)
   };
 
   Outcome
@@ -40,10 +42,16 @@ subsection Materials
   end
 end
 subsection Grains
+  set Number of grains = 2
   subsection Grain 1
     set Shape = box
     set Lower corner = 0.6, 0.3
     set Upper corner = 1, 0.5
+  end
+  subsection Grain 2
+    set Shape = box
+    set Lower corner = 0.1, 0.3
+    set Upper corner = 0.3, 0.5
   end
 end
 subsection Time integration
@@ -56,7 +64,7 @@ subsection Boundary
   set Right = )"
          << right_side << R"(
   set Right wall velocity = 0; )"
-         << V << R"(
+         << V << R"(*min(t/0.5, 1)
 end
 subsection Output
   set Directory = moving_wall_01_output
@@ -69,24 +77,23 @@ end
     gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
     simulator.initialize();
 
-    auto wall_column = [&]() {
-      std::vector<double> local(2, 0.);
-      for (const auto &p : simulator.material_points().handler())
-        if (p.get_location()[0] > 1 - h / 2)
-          {
-            local[0] += p.get_location()[1];
-            local[1] += 1;
-          }
-      std::vector<double> sums(2);
-      Utilities::MPI::sum(local, MPI_COMM_WORLD, sums);
-      return sums[0] / sums[1];
-    };
-    const double y0 = wall_column();
-    const auto   s0 = grain_states(simulator, 1)[0];
+    const double y0 = grain_states(simulator, 2)[0].centroid[1];
     while (simulator.advance())
       ;
-    return {wall_column() - y0,
-            grain_states(simulator, 1)[0].centroid[1] - s0.centroid[1]};
+    double velocity_error = 0, other_speed = 0;
+    for (const auto &p : simulator.material_points().handler())
+      {
+        const double      *q = p.get_properties().data();
+        const Tensor<1, 2> v({q[PP::velocity], q[PP::velocity + 1]});
+        if (q[PP::grain] == 0)
+          velocity_error =
+            std::max(velocity_error, (v - Tensor<1, 2>({0., V})).norm());
+        else
+          other_speed = std::max(other_speed, v.norm());
+      }
+    return {Utilities::MPI::max(velocity_error, MPI_COMM_WORLD),
+            grain_states(simulator, 2)[0].centroid[1] - y0,
+            Utilities::MPI::max(other_speed, MPI_COMM_WORLD)};
   }
 } // namespace
 
@@ -96,12 +103,14 @@ main(int argc, char **argv)
 {
   MPILogInit    log(argc, argv);
   const Outcome attached = run("attached wall"), sliding = run("wall");
-  deallog << "attached: points next to the wall rise by (0.7 .. 1) V t: "
-          << check(attached.wall_column_rise > 0.7 * V * T &&
-                   attached.wall_column_rise < V * T)
+  const double  rise = V * (T - 0.25);
+  deallog << "attached: every point at the wall velocity, |v_p - V| < 1e-12 V: "
+          << check(attached.velocity_error < 1e-12 * V) << std::endl;
+  deallog << "attached: |rise / (V (t - 0.25 s)) - 1| < 0.01: "
+          << check(std::abs(attached.centroid_rise / rise - 1) < 0.01)
           << std::endl;
-  deallog << "attached: the box is dragged up, centroid rise > 0.2 V t: "
-          << check(attached.centroid_rise > 0.2 * V * T) << std::endl;
+  deallog << "attached: the box away from the wall stays at rest: "
+          << check(attached.other_speed < 1e-12 * V) << std::endl;
   deallog << "frictionless sliding wall: |centroid rise| < 1e-12 V t: "
           << check(std::abs(sliding.centroid_rise) < 1e-12 * V * T)
           << std::endl;

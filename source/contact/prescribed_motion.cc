@@ -1,5 +1,7 @@
 #include <gmpm/contact/prescribed_motion.h>
 
+#include <deal.II/base/mpi.h>
+
 namespace gmpm
 {
   template <int dim>
@@ -16,6 +18,39 @@ namespace gmpm
                                    {});
         }
     set_time(0);
+  }
+
+
+  template <int dim>
+  unsigned int
+  PrescribedMotion<dim>::attach_to_walls(
+    const std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+    const parameters::Boundary<dim>                     &boundary)
+  {
+    if (grains.empty())
+      return 0;
+    // Per grain, the lowest attached side it has mass on (2 dim: none).
+    std::vector<unsigned int> side_of(grains.size(), 2 * dim);
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      for (const auto &wall : grains[g]->wall_dofs())
+        if (boundary.sides[wall.side] ==
+              parameters::BoundaryType::attached_wall &&
+            grains[g]->mass().local_element(wall.dof) > 0)
+          side_of[g] = std::min(side_of[g], wall.side);
+    const MPI_Comm comm =
+      grains[0]->mass().get_partitioner()->get_mpi_communicator();
+    Utilities::MPI::min(side_of, comm, side_of);
+
+    unsigned int n_attached = 0;
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      if (side_of[g] < 2 * dim && !functions[g])
+        {
+          functions[g] = std::make_unique<FunctionParser<1>>(dim);
+          functions[g]->initialize("t", boundary.wall_velocity[side_of[g]], {});
+          ++n_attached;
+        }
+    set_time(time);
+    return n_attached;
   }
 
 
@@ -40,12 +75,13 @@ namespace gmpm
 
   template <int dim>
   void
-  PrescribedMotion<dim>::set_time(const double time)
+  PrescribedMotion<dim>::set_time(const double t)
   {
+    time = t;
     for (unsigned int g = 0; g < functions.size(); ++g)
       if (functions[g])
         for (unsigned int d = 0; d < dim; ++d)
-          velocities[g][d] = functions[g]->value(Point<1>(time), d);
+          velocities[g][d] = functions[g]->value(Point<1>(t), d);
   }
 
 

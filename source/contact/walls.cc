@@ -49,17 +49,8 @@ namespace gmpm
         Tensor<1, dim> p;
         for (unsigned int d = 0; d < dim; ++d)
           p[d] = momentum.local_element(first + d);
-        const Tensor<1, dim> q = p - m * velocity[wall.side]; // m (v_g - v_w)
-        if (boundary.sides[wall.side] ==
-            parameters::BoundaryType::attached_wall)
-          {
-            if (m > 0)
-              ++ledger.n_contact_nodes;
-            for (unsigned int d = 0; d < dim; ++d)
-              momentum.local_element(first + d) -= q[d];
-            continue;
-          }
-        const double q_n = n * q;
+        const Tensor<1, dim> q   = p - m * velocity[wall.side]; // m (v_g - v_w)
+        const double         q_n = n * q;
         if (q_n <= 0) // Eq. (49): not approaching
           continue;
         const double friction = boundary.wall_friction;

@@ -15,7 +15,8 @@ namespace gmpm
                     const Point<2> &upper,
                     const double    radius,
                     const double    gap,
-                    const bool      columns)
+                    const bool      columns,
+                    const bool      periodic_rows)
   {
     if (columns)
       {
@@ -23,22 +24,42 @@ namespace gmpm
           hexagonal_packing(Point<2>(lower[1], lower[0]),
                             Point<2>(upper[1], upper[0]),
                             radius,
-                            gap);
+                            gap,
+                            false,
+                            periodic_rows);
         for (Disk<2> &disk : disks)
           std::swap(disk.center[0], disk.center[1]);
         return disks;
       }
-    const double         spacing = 2 * radius + gap;
-    const double         row_gap = spacing * std::sqrt(3.) / 2;
+
+    const double         spacing   = 2 * radius + gap;
+    const double         row_gap   = spacing * std::sqrt(3.) / 2;
+    const double         length    = upper[0] - lower[0];
+    const double         tolerance = 1e-9 * spacing;
     std::vector<Disk<2>> disks;
     for (unsigned int row = 0;
-         lower[1] + 2 * radius + row * row_gap <= upper[1] + 1e-9 * spacing;
+         lower[1] + 2 * radius + row * row_gap <= upper[1] + tolerance;
          ++row)
-      for (double x = lower[0] + radius + (row % 2) * spacing / 2;
-           x + radius <= upper[0] + 1e-9 * spacing;
-           x += spacing)
-        disks.push_back(
-          {Point<2>(x, lower[1] + radius + row * row_gap), radius, "", {}});
+      {
+        const double y     = lower[1] + radius + row * row_gap;
+        const double first = lower[0] + radius + (row % 2) * spacing / 2;
+        if (periodic_rows)
+          {
+            const unsigned int n =
+              static_cast<unsigned int>(length / spacing + 1e-9);
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                double x = first + i * spacing;
+                if (x >= upper[0] - tolerance)
+                  x -= length;
+                disks.push_back({Point<2>(x, y), radius, "", {}});
+              }
+          }
+        else
+          for (double x = first; x + radius <= upper[0] + tolerance;
+               x += spacing)
+            disks.push_back({Point<2>(x, y), radius, "", {}});
+      }
     return disks;
   }
 

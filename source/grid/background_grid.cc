@@ -1,4 +1,5 @@
 #include <gmpm/grid/background_grid.h>
+#include <gmpm/parameters/boundary.h>
 
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
@@ -108,6 +109,14 @@ namespace gmpm
   BackgroundGrid<dim>::is_periodic(const unsigned int d) const
   {
     return periodic[d];
+  }
+
+
+  template <int dim>
+  std::vector<Tensor<1, dim>>
+  BackgroundGrid<dim>::periodic_shifts() const
+  {
+    return parameters::periodic_shifts<dim>(upper - lower, periodic);
   }
 
 

@@ -8,12 +8,14 @@ namespace gmpm
     GrainContact<dim>           *contact,
     const Walls<dim>            &walls,
     const PrescribedMotion<dim> &prescribed_motion,
-    const Tensor<1, dim>        &gravity)
+    const Tensor<1, dim>        &gravity,
+    TimerOutput                 &timer)
     : transfer(transfer)
     , contact(contact)
     , walls(walls)
     , prescribed_motion(prescribed_motion)
     , gravity(gravity)
+    , timer(timer)
   {}
 
 
@@ -43,7 +45,10 @@ namespace gmpm
 
     StepReport report;
     if (contact)
-      report.grain_contact = contact->apply(grains);
+      {
+        TimerOutput::Scope t(timer, "grain contact");
+        report.grain_contact = contact->apply(grains);
+      }
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
         GrainField<dim> &grain = *grains[g];

@@ -36,8 +36,11 @@ namespace gmpm
                 "): wall = rigid wall moving with '" + side_name(side) +
                 " wall velocity': contact with the wall stops a grain's "
                 "approach, lets it leave freely and applies the wall "
-                "friction, Eqs. (49)-(54); attached wall = grains stick to "
-                "the wall and move with it; open = material crossing it "
+                "friction, Eqs. (49)-(54); attached wall = the grains with "
+                "mass on its nodes at the start are attached to it: it "
+                "carries them as rigid bodies with its velocity (other "
+                "grains meet them by contact), and it is a wall for the "
+                "rest; open = material crossing it "
                 "leaves the run; periodic = joined to the opposite side, "
                 "which must be periodic too: material leaving through one "
                 "enters through the other with its state.");
@@ -119,6 +122,32 @@ namespace gmpm
     }
 
 
+    template <int dim>
+    std::vector<Tensor<1, dim>>
+    periodic_shifts(const Tensor<1, dim>        &lengths,
+                    const std::array<bool, dim> &periodic)
+    {
+      std::vector<Tensor<1, dim>> shifts(1);
+      for (unsigned int d = 0; d < dim; ++d)
+        if (periodic[d])
+          {
+            const unsigned int n = shifts.size();
+            for (unsigned int i = 0; i < n; ++i)
+              for (const double sign : {-1., 1.})
+                {
+                  Tensor<1, dim> shift = shifts[i];
+                  shift[d] += sign * lengths[d];
+                  shifts.push_back(shift);
+                }
+          }
+      return shifts;
+    }
+
+
+    template std::vector<Tensor<1, 2>>
+    periodic_shifts<2>(const Tensor<1, 2> &, const std::array<bool, 2> &);
+    template std::vector<Tensor<1, 3>>
+    periodic_shifts<3>(const Tensor<1, 3> &, const std::array<bool, 3> &);
     template struct Boundary<2>;
     template struct Boundary<3>;
   } // namespace parameters

@@ -176,6 +176,18 @@ namespace gmpm
 
 
     template <int dim>
+    Grain<dim>
+    Grain<dim>::shifted(const Tensor<1, dim> &shift) const
+    {
+      Grain<dim> grain = *this;
+      grain.center += shift;
+      grain.lower_corner += shift;
+      grain.upper_corner += shift;
+      return grain;
+    }
+
+
+    template <int dim>
     bool
     Grain<dim>::overlaps(const Grain<dim> &other) const
     {
@@ -308,6 +320,16 @@ namespace gmpm
                           "row shifted by a radius; columns: the same with "
                           "columns along y (e.g. for walls at the left and "
                           "right sides).");
+        prm.declare_entry("Periodic rows",
+                          "false",
+                          Patterns::Bool(),
+                          "Hexagonal packing for a periodic direction along "
+                          "the rows (columns): each row wraps around the box, "
+                          "holding (box length / spacing) disks, the shifted "
+                          "rows' last disk centred on the lower side and "
+                          "continuing across the periodic boundary. The box "
+                          "length along the rows must be a multiple of 2 "
+                          "Radius + Gap.");
         prm.declare_entry("Minimum radius",
                           "0.05",
                           Patterns::Double(0),
@@ -368,6 +390,7 @@ namespace gmpm
         upper_corner        = get_point<dim>(prm, "Upper corner");
         radius              = prm.get_double("Radius");
         columns             = prm.get("Hexagonal orientation") == "columns";
+        periodic_rows       = prm.get_bool("Periodic rows");
         min_radius          = prm.get_double("Minimum radius");
         max_radius          = prm.get_double("Maximum radius");
         count               = prm.get_integer("Number of disks");
@@ -393,6 +416,16 @@ namespace gmpm
                     path + "Radius",
                     to_text(radius),
                     "must be > 0.");
+            const unsigned int along = columns ? 1 : 0;
+            const double       cycles =
+              (upper_corner[along] - lower_corner[along]) / (2 * radius + gap);
+            if (periodic_rows)
+              require(std::abs(cycles - std::round(cycles)) < 1e-9 * cycles,
+                      path + "Upper corner",
+                      prm.get("Upper corner"),
+                      "with periodic rows the box length along the rows must "
+                      "be a multiple of 2 Radius + Gap (it is " +
+                        to_text(cycles) + " times that).");
           }
         if (type == GrainSetType::random_packing)
           {
@@ -439,8 +472,8 @@ namespace gmpm
                                     seed);
       else if (type == GrainSetType::hexagonal_packing)
         if constexpr (dim == 2)
-          disks =
-            hexagonal_packing(lower_corner, upper_corner, radius, gap, columns);
+          disks = hexagonal_packing(
+            lower_corner, upper_corner, radius, gap, columns, periodic_rows);
 
       std::vector<Grain<dim>> set(disks.size());
       for (unsigned int i = 0; i < disks.size(); ++i)

@@ -111,6 +111,11 @@ namespace gmpm
       const double tolerance =
         1e-12 * (geometry.upper_corner - geometry.lower_corner).norm();
       contact.resolve(materials);
+      const std::array<bool, dim> periodic = boundary.periodic_directions();
+      const Tensor<1, dim>        lengths =
+        geometry.upper_corner - geometry.lower_corner;
+      const std::vector<Tensor<1, dim>> shifts =
+        periodic_shifts<dim>(lengths, periodic);
       grain_material.resize(grains.grains.size());
       for (unsigned int g = 0; g < grains.grains.size(); ++g)
         {
@@ -119,19 +124,33 @@ namespace gmpm
           grain_material[g] =
             materials.index(grain.material, path + "/Material");
 
+          // Across a periodic side a grain continues on the other side.
           const auto box = grain.bounding_box();
           for (unsigned int d = 0; d < dim; ++d)
-            require(box.first[d] >= geometry.lower_corner[d] - tolerance &&
-                      box.second[d] <= geometry.upper_corner[d] + tolerance,
-                    path,
-                    grain.describe(),
-                    "the grain reaches outside the domain of Geometry.");
+            if (periodic[d])
+              require(box.second[d] - box.first[d] < lengths[d] &&
+                        box.first[d] + box.second[d] >=
+                          2 * geometry.lower_corner[d] &&
+                        box.first[d] + box.second[d] <=
+                          2 * geometry.upper_corner[d],
+                      path,
+                      grain.describe(),
+                      "across a periodic direction the grain must be shorter "
+                      "than the domain and its middle inside it.");
+            else
+              require(box.first[d] >= geometry.lower_corner[d] - tolerance &&
+                        box.second[d] <= geometry.upper_corner[d] + tolerance,
+                      path,
+                      grain.describe(),
+                      "the grain reaches outside the domain of Geometry.");
           for (unsigned int h = 0; h < g; ++h)
-            require(!grain.overlaps(grains.grains[h]),
-                    path,
-                    grain.describe(),
-                    "overlaps " + grains.path(h) + " (" +
-                      grains.grains[h].describe() + ") at t = 0.");
+            for (const Tensor<1, dim> &shift : shifts)
+              require(!grain.overlaps(grains.grains[h].shifted(shift)),
+                      path,
+                      grain.describe(),
+                      "overlaps " + grains.path(h) + " (" +
+                        grains.grains[h].describe() + ") at t = 0" +
+                        (shift.norm() > 0 ? " across a periodic side." : "."));
         }
     }
 

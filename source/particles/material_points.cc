@@ -53,7 +53,10 @@ namespace gmpm
       unsigned int                                      grain;
       typename Triangulation<dim>::active_cell_iterator cell;
     };
-    std::vector<Seed> seeds;
+    // A grain may cross a periodic side: its part outside the domain is
+    // seeded at the periodic image.
+    const std::vector<Tensor<1, dim>> shifts = grid.periodic_shifts();
+    std::vector<Seed>                 seeds;
     for (const auto &cell : grid.triangulation().active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -63,12 +66,15 @@ namespace gmpm
               Point<dim> x = corner;
               for (unsigned int d = 0; d < dim; ++d)
                 x[d] += ref[d] * h[d];
-              for (unsigned int g = 0; g < grains.grains.size(); ++g)
-                if (grains.grains[g].contains(x))
-                  {
-                    seeds.push_back({x, ref, g, cell});
-                    break;
-                  }
+              bool seeded = false;
+              for (unsigned int g = 0; g < grains.grains.size() && !seeded; ++g)
+                for (const Tensor<1, dim> &shift : shifts)
+                  if (grains.grains[g].contains(x + shift))
+                    {
+                      seeds.push_back({x, ref, g, cell});
+                      seeded = true;
+                      break;
+                    }
             }
         }
 

@@ -110,7 +110,8 @@ namespace gmpm
                  contact.get(),
                  walls,
                  prescribed_motion,
-                 parameters.time.gravity)
+                 parameters.time.gravity,
+                 timer)
   {
     grain_fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
     grain_fe.push_back(FE_Nothing<dim>(dim));
@@ -262,6 +263,21 @@ namespace gmpm
       TimerOutput::Scope t(timer, "locate and particles to grid");
       transfer.locate(grains);
       transfer.particles_to_grid(grains, contact != nullptr);
+      if (const unsigned int n_attached =
+            prescribed_motion.attach_to_walls(grains, prm.boundary))
+        {
+          pcout << n_attached << " grain(s) attached to walls" << std::endl;
+          // Attached grains start with their wall's velocity.
+          using PP = PointProperties<dim>;
+          for (auto &particle : points.handler())
+            {
+              double            *q = particle.get_properties().data();
+              const unsigned int g = q[PP::grain];
+              if (prescribed_motion.is_driven(g))
+                PP::set_velocity(q, prescribed_motion.velocity(g));
+            }
+          transfer.particles_to_grid(grains, contact != nullptr);
+        }
     }
     const EnergyBalance<dim> initial = energy_balance();
     initial_energy                   = initial.total();

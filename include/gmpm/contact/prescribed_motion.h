@@ -2,6 +2,7 @@
 #define gmpm_contact_prescribed_motion_h
 
 #include <gmpm/fields/grain_field.h>
+#include <gmpm/parameters/boundary.h>
 #include <gmpm/parameters/grains.h>
 
 #include <deal.II/base/function_parser.h>
@@ -13,8 +14,10 @@
 namespace gmpm
 {
   /**
-   * Grains that are rigid bodies with a prescribed velocity v(t) (pistons,
-   * moving walls that travel through the grid). Other grains meet them
+   * Grains that are rigid bodies with a prescribed velocity v(t): pistons
+   * (Grains/Grain N/Prescribed velocity) and grains attached to a wall,
+   * which the wall carries with its velocity (Section 8.5: grains attached
+   * to the moving boundary of the shear cell). Other grains meet them
    * through the contact algorithm, with the prescribed velocity in place of
    * the centre-of-mass velocity where a driven grain has mass (Section 2:
    * imposed boundary conditions enter "through the contact force by
@@ -25,6 +28,16 @@ namespace gmpm
   {
   public:
     explicit PrescribedMotion(const parameters::Grains<dim> &grains);
+
+    /**
+     * Attach to its wall every grain that has mass on the nodes of an
+     * 'attached wall' side (after a particle-to-grid transfer at t = 0):
+     * it is then driven with that wall's velocity. Returns the number of
+     * grains attached. Collective.
+     */
+    unsigned int
+    attach_to_walls(const std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+                    const parameters::Boundary<dim> &boundary);
 
     /** Whether any grain is driven. */
     bool
@@ -48,6 +61,8 @@ namespace gmpm
            LinearAlgebra::distributed::Vector<double> &momentum) const;
 
   private:
+    /** Time of the last set_time(). */
+    double                                          time = 0;
     std::vector<std::unique_ptr<FunctionParser<1>>> functions;
     std::vector<Tensor<1, dim>>                     velocities;
   };

@@ -26,8 +26,9 @@ namespace gmpm
    * The correction acts on the nodal momentum m_gi v_gi, never dividing by
    * the nodal mass, so nodes of tiny mass at grain edges are harmless.
    *
-   * An attached wall holds every grain node on it at the wall velocity
-   * (grains bonded to the wall). Wall velocities are functions of time.
+   * An attached wall acts like a wall here; the grains touching it at the
+   * start are carried by it (PrescribedMotion). Wall velocities are
+   * functions of time.
    */
   template <int dim>
   class Walls

@@ -28,14 +28,19 @@ namespace gmpm
    * first row in the lower left corner of the box [@p lower, @p upper];
    * every row holds as many disks as fit in the box, odd rows shifted by
    * half a spacing. Disks touch when @p gap = 0. With @p columns the same
-   * is done with columns along y in place of rows along x.
+   * is done with columns along y in place of rows along x. With
+   * @p periodic_rows a row wraps around the box (whose length along the
+   * rows must then be a multiple of the spacing): it holds length / spacing
+   * disks, and a shifted row's last disk is centred on the lower side,
+   * continuing across a periodic boundary.
    */
   std::vector<Disk<2>>
   hexagonal_packing(const Point<2> &lower,
                     const Point<2> &upper,
                     const double    radius,
                     const double    gap,
-                    const bool      columns = false);
+                    const bool      columns       = false,
+                    const bool      periodic_rows = false);
 
   /**
    * Random polydisperse packing by sequential addition: radii uniform in

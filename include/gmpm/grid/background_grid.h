@@ -12,6 +12,7 @@
 
 #include <array>
 #include <mpi.h>
+#include <vector>
 
 namespace gmpm
 {
@@ -41,6 +42,14 @@ namespace gmpm
     /** Whether direction @p d is periodic. */
     bool
     is_periodic(const unsigned int d) const;
+
+    /**
+     * The shifts by whole domain lengths that map the domain onto its
+     * periodic images: zero first, then every combination of -L, 0, +L in
+     * the periodic directions.
+     */
+    std::vector<Tensor<1, dim>>
+    periodic_shifts() const;
 
     /** @p x moved by whole domain lengths into [lower, upper) in every
      *  periodic direction. */

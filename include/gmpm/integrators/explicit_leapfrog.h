@@ -8,6 +8,7 @@
 #include <gmpm/transfer/particle_grid_transfer.h>
 
 #include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
 
 namespace gmpm
 {
@@ -40,7 +41,8 @@ namespace gmpm
                      GrainContact<dim>           *contact,
                      const Walls<dim>            &walls,
                      const PrescribedMotion<dim> &prescribed_motion,
-                     const Tensor<1, dim>        &gravity);
+                     const Tensor<1, dim>        &gravity,
+                     TimerOutput                 &timer);
 
     /** Advance by @p dt. */
     StepReport
@@ -52,6 +54,7 @@ namespace gmpm
     const Walls<dim>            &walls;
     const PrescribedMotion<dim> &prescribed_motion;
     const Tensor<1, dim>         gravity;
+    TimerOutput                 &timer;
   };
 } // namespace gmpm
 

@@ -2,9 +2,11 @@
 #define gmpm_parameters_boundary_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace gmpm
 {
@@ -18,8 +20,9 @@ namespace gmpm
        *  a grain (with Coulomb friction) and lets it leave freely,
        *  Eqs. (49)-(54). */
       wall,
-      /** Rigid wall to which grains stick: grain nodes on it move with the
-       *  wall (grains bonded to the wall, Section 8.5). */
+      /** Rigid wall that carries the grains touching it at the start as
+       *  rigid bodies with its velocity (grains attached to the wall,
+       *  Section 8.5); a wall for all others. */
       attached_wall,
       /** Nothing: material that crosses it leaves the run. */
       open,
@@ -54,6 +57,16 @@ namespace gmpm
       static std::string
       side_name(const unsigned int side);
     };
+
+    /**
+     * The shifts that map a box of edge @p lengths onto its periodic images:
+     * zero first, then every combination of -L_d, 0, +L_d over the
+     * directions d with @p periodic[d].
+     */
+    template <int dim>
+    std::vector<Tensor<1, dim>>
+    periodic_shifts(const Tensor<1, dim>        &lengths,
+                    const std::array<bool, dim> &periodic);
   } // namespace parameters
 } // namespace gmpm
 

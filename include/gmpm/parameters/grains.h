@@ -55,6 +55,9 @@ namespace gmpm
       /** "disk at (x, y), radius r" or "box (x0, y0)..(x1, y1)". */
       std::string
       describe() const;
+      /** This grain moved by @p shift. */
+      Grain<dim>
+      shifted(const Tensor<1, dim> &shift) const;
       /** Whether this shape and @p other have interior points in common. */
       bool
       overlaps(const Grain<dim> &other) const;
@@ -82,6 +85,7 @@ namespace gmpm
       /** Hexagonal packing: disk radius (m); columns along y, not rows. */
       double radius;
       bool   columns;
+      bool   periodic_rows;
       /** Random packing: radius range (m), count, fill, seed. */
       double       min_radius;
       double       max_radius;
