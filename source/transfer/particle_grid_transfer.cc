@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 namespace gmpm
 {
@@ -253,6 +255,7 @@ namespace gmpm
 
     auto        &handler = points.handler();
     unsigned int j       = 0;
+    std::string  failure;
     for (auto particle = handler.begin(); particle != handler.end();
          ++particle, ++j)
       {
@@ -265,11 +268,35 @@ namespace gmpm
               dv[d] += c.shape_value[k] * (v1[c.grain][i] - v0[c.grain][i]);
               x_velocity[d] += c.shape_value[k] * v1[c.grain][i];
             }
+        if (!std::isfinite(dv.norm_square() + x_velocity.norm_square()) &&
+            failure.empty())
+          {
+            std::ostringstream where;
+            where << "a material point of grain " << c.grain + 1 << " at ("
+                  << particle->get_location()
+                  << ") took a non-finite velocity from the grid";
+            failure = where.str();
+          }
         for (unsigned int d = 0; d < dim; ++d)
           c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
         particle->set_location(
           grid.wrap(particle->get_location() + dt * x_velocity)); // Eq. (42)
       }
+    // Stop on every rank, with the output so far, rather than drop the
+    // point silently.
+    const MPI_Comm     comm = grid.triangulation().get_communicator();
+    const unsigned int failed_rank =
+      Utilities::MPI::min(failure.empty() ?
+                            Utilities::MPI::n_mpi_processes(comm) :
+                            Utilities::MPI::this_mpi_process(comm),
+                          comm);
+    AssertThrow(failed_rank == Utilities::MPI::n_mpi_processes(comm),
+                ExcMessage(
+                  "The explicit step became unstable: on rank " +
+                  std::to_string(failed_rank) + ", " +
+                  (failure.empty() ? std::string("a point") : failure) +
+                  ". Lower 'Time integration/CFL number' or 'Maximum strain "
+                  "increment'."));
     points.sort_into_cells();
   }
 
