@@ -17,6 +17,7 @@ namespace gmpm
     , parameters(parameters)
     , grain_material(grain_material)
     , prescribed_motion(prescribed_motion)
+    , bonding(parameters.bonding())
     , grains_at_node((grid_nodes.partitioner().locally_owned_size() +
                       grid_nodes.partitioner().n_ghost_indices()) /
                        dim,
@@ -60,7 +61,7 @@ namespace gmpm
                        (a.node == b.node && a.grain < b.grain);
               });
 
-    if (parameters.bonding() && !bonds_formed)
+    if (bonding && !bonds_formed)
       form_bonds();
 
     const unsigned int n_owned_grid_nodes =
@@ -81,10 +82,8 @@ namespace gmpm
 
     for (unsigned int begin = 0; begin < entries.size();)
       {
-        unsigned int end = begin;
-        while (end < entries.size() && entries[end].node == entries[begin].node)
-          ++end;
-        const unsigned int n = end - begin;
+        const unsigned int end = node_group_end(begin);
+        const unsigned int n   = end - begin;
 
         bool any_owned = false;
         for (unsigned int e = begin; e < end; ++e)
@@ -137,8 +136,7 @@ namespace gmpm
           {
             Local &l    = local[k];
             l.dp_normal = l.dp_friction = l.dp_bond = Tensor<1, dim>();
-            if (driver >= 0 &&
-                prescribed_motion.is_driven(entries[begin + k].grain))
+            if (prescribed_motion.is_driven(entries[begin + k].grain))
               continue;
             // Eq. (10) for a pair; against the other grains for more.
             const Tensor<1, dim> against = 2. * l.normal - normal_sum;
@@ -210,7 +208,7 @@ namespace gmpm
           }
         begin = end;
       }
-    if (parameters.bonding())
+    if (bonding)
       break_bonds();
     return ledger;
   }
@@ -223,9 +221,7 @@ namespace gmpm
     std::vector<unsigned int> touching;
     for (unsigned int begin = 0; begin < entries.size();)
       {
-        unsigned int end = begin;
-        while (end < entries.size() && entries[end].node == entries[begin].node)
-          ++end;
+        const unsigned int end = node_group_end(begin);
         for (unsigned int a = begin; a < end; ++a)
           for (unsigned int b = a + 1; b < end; ++b)
             if (bond_strength(entries[a].grain, entries[b].grain) > 0)
@@ -287,6 +283,17 @@ namespace gmpm
       for (unsigned int i = 0; i < pairs.size(); i += 2)
         n_debonded += bonds.erase({pairs[i], pairs[i + 1]});
     broken.clear();
+  }
+
+
+  template <int dim>
+  unsigned int
+  GrainContact<dim>::node_group_end(const unsigned int begin) const
+  {
+    unsigned int end = begin;
+    while (end < entries.size() && entries[end].node == entries[begin].node)
+      ++end;
+    return end;
   }
 
 

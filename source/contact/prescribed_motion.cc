@@ -56,17 +56,6 @@ namespace gmpm
 
   template <int dim>
   bool
-  PrescribedMotion<dim>::any() const
-  {
-    for (const auto &f : functions)
-      if (f)
-        return true;
-    return false;
-  }
-
-
-  template <int dim>
-  bool
   PrescribedMotion<dim>::is_driven(const unsigned int grain) const
   {
     return functions[grain] != nullptr;

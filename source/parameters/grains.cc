@@ -470,10 +470,13 @@ namespace gmpm
                                     fill,
                                     gap,
                                     seed);
-      else if (type == GrainSetType::hexagonal_packing)
-        if constexpr (dim == 2)
-          disks = hexagonal_packing(
-            lower_corner, upper_corner, radius, gap, columns, periodic_rows);
+      else if constexpr (dim == 2)
+        {
+          // parse_parameters() allows the hexagonal packing in 2D only.
+          if (type == GrainSetType::hexagonal_packing)
+            disks = hexagonal_packing(
+              lower_corner, upper_corner, radius, gap, columns, periodic_rows);
+        }
 
       std::vector<Grain<dim>> set(disks.size());
       for (unsigned int i = 0; i < disks.size(); ++i)

@@ -107,6 +107,10 @@ namespace gmpm
     void
     break_bonds();
 
+    /** One past the last entry at the node of entries[begin]. */
+    unsigned int
+    node_group_end(const unsigned int begin) const;
+
     double
     bond_strength(const unsigned int a, const unsigned int b) const;
 
@@ -117,6 +121,8 @@ namespace gmpm
     const parameters::Contact       &parameters;
     const std::vector<unsigned int> &grain_material;
     const PrescribedMotion<dim>     &prescribed_motion;
+    /** Whether some pair of materials bonds. */
+    const bool bonding;
     /** Scratch: grains with mass per grid node (zero between calls). */
     std::vector<unsigned int> grains_at_node;
     std::vector<Entry>        entries;

@@ -39,10 +39,6 @@ namespace gmpm
     attach_to_walls(const std::vector<std::unique_ptr<GrainField<dim>>> &grains,
                     const parameters::Boundary<dim> &boundary);
 
-    /** Whether any grain is driven. */
-    bool
-    any() const;
-
     bool
     is_driven(const unsigned int grain) const;
 
