@@ -27,7 +27,7 @@ namespace gmpm
 
   template <int dim>
   ContactLedger
-  GrainContact<dim>::apply(Grains &grains)
+  GrainContact<dim>::apply(Grains &grains, const Evaluation evaluation)
   {
     // Nodes where two or more grains have mass, as (node, grain, dof).
     auto for_each_grain_node = [&](const auto &action) {
@@ -79,6 +79,9 @@ namespace gmpm
       Tensor<1, dim> dp_bond;
     };
     std::vector<Local> local;
+    if (evaluation == Evaluation::trial_and_freeze)
+      frozen_velocity.clear();
+    unsigned int n_groups = 0;
 
     for (unsigned int begin = 0; begin < entries.size();)
       {
@@ -120,10 +123,18 @@ namespace gmpm
             normal_sum += l.normal;
             volume += grain.point_volume().local_element(e.dof);
           }
-        const Tensor<1, dim> v_cm =
+        Tensor<1, dim> v_cm =
           (driver >= 0) ?
             prescribed_motion.velocity(entries[begin + driver].grain) :
             P / M;
+        if (evaluation == Evaluation::trial_and_freeze)
+          frozen_velocity.push_back(v_cm);
+        else if (evaluation == Evaluation::frozen)
+          {
+            AssertThrow(n_groups < frozen_velocity.size(), ExcInternalError());
+            v_cm = frozen_velocity[n_groups];
+          }
+        ++n_groups;
         const double V_f =
           parameters.volume_weighting ?
             volume / node_volume.local_element(entries[begin].node * dim) :
@@ -183,8 +194,9 @@ namespace gmpm
         if (entries[begin].node < n_owned_grid_nodes)
           ++ledger.n_contact_nodes;
 
-        // Eq. (11): no net momentum at the node, unless a driver takes it.
-        if (driver >= 0)
+        // Eq. (11): no net momentum at the node, unless a driver takes it
+        // or the grains are decoupled (114).
+        if (driver >= 0 || evaluation == Evaluation::frozen)
           sum_normal = sum_friction = sum_bond = Tensor<1, dim>();
         for (unsigned int k = 0; k < n; ++k)
           {
@@ -208,8 +220,9 @@ namespace gmpm
           }
         begin = end;
       }
-    if (bonding)
+    if (bonding && evaluation == Evaluation::final)
       break_bonds();
+    broken.clear();
     return ledger;
   }
 

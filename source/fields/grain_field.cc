@@ -68,6 +68,7 @@ namespace gmpm
     grid_index.assign(partitioner.locally_owned_size() +
                         partitioner.n_ghost_indices(),
                       invalid);
+    colour.assign(grid_index.size(), 0);
     std::vector<types::global_dof_index> dofs(dofs_per_cell);
     std::vector<types::global_dof_index> grid_dofs(dofs_per_cell);
     unsigned int                         n_blocks = 0;
@@ -83,8 +84,13 @@ namespace gmpm
             &grid_nodes.dof_handler());
           grid_cell->get_dof_indices(grid_dofs);
           for (unsigned int i = 0; i < dofs_per_cell; ++i)
-            grid_index[partitioner.global_to_local(dofs[i])] =
-              grid_partitioner.global_to_local(grid_dofs[i]);
+            {
+              const unsigned int local = partitioner.global_to_local(dofs[i]);
+              grid_index[local] =
+                grid_partitioner.global_to_local(grid_dofs[i]);
+              const auto [c, k] = fe.system_to_component_index(i);
+              colour[local]     = grid.node_colour(cell->vertex(k)) * dim + c;
+            }
           if (cell->is_ghost())
             continue;
 
@@ -131,6 +137,23 @@ namespace gmpm
                               return a.dof == b.dof && a.side == b.side;
                             }),
                 walls.end());
+  }
+
+
+  template <int dim>
+  void
+  GrainField<dim>::distribute(Vector &v) const
+  {
+    v.update_ghost_values();
+    periodic_nodes.unfold(v);
+  }
+
+
+  template <int dim>
+  unsigned int
+  GrainField<dim>::dof_colour(const unsigned int i) const
+  {
+    return colour[i];
   }
 
 

@@ -18,6 +18,7 @@ namespace gmpm
     , h(geometry.cell_size())
     , lower(geometry.lower_corner)
     , upper(geometry.upper_corner)
+    , n_cells(geometry.n_cells)
     , periodic(periodic)
   {
     unsigned int n_refinements = 0;
@@ -177,6 +178,45 @@ namespace gmpm
     for (unsigned int d = 0; d < dim; ++d)
       v *= h[d];
     return v;
+  }
+
+
+  template <int dim>
+  unsigned int
+  BackgroundGrid<dim>::n_node_colours(const unsigned int d) const
+  {
+    return (periodic[d] && n_cells[d] % 3 == 1) ? 4 : 3;
+  }
+
+
+  template <int dim>
+  unsigned int
+  BackgroundGrid<dim>::n_node_colours() const
+  {
+    unsigned int n = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      n *= n_node_colours(d);
+    return n;
+  }
+
+
+  template <int dim>
+  unsigned int
+  BackgroundGrid<dim>::node_colour(const Point<dim> &vertex) const
+  {
+    unsigned int colour = 0, stride = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        unsigned int i = std::lround((vertex[d] - lower[d]) / h[d]);
+        if (periodic[d])
+          i %= n_cells[d];
+        // Node n - 1 neighbours node 0 across a periodic side.
+        const unsigned int c =
+          (n_node_colours(d) == 4 && i == n_cells[d] - 1) ? 3 : i % 3;
+        colour += c * stride;
+        stride *= n_node_colours(d);
+      }
+    return colour;
   }
 
 

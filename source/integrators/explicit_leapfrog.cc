@@ -4,12 +4,12 @@ namespace gmpm
 {
   template <int dim>
   ExplicitLeapfrog<dim>::ExplicitLeapfrog(
-    ParticleGridTransfer<dim>   &transfer,
-    GrainContact<dim>           *contact,
-    const Walls<dim>            &walls,
-    const PrescribedMotion<dim> &prescribed_motion,
-    const Tensor<1, dim>        &gravity,
-    TimerOutput                 &timer)
+    ParticleGridTransfer<dim> &transfer,
+    GrainContact<dim>         *contact,
+    Walls<dim>                &walls,
+    PrescribedMotion<dim>     &prescribed_motion,
+    const Tensor<1, dim>      &gravity,
+    TimerOutput               &timer)
     : transfer(transfer)
     , contact(contact)
     , walls(walls)
@@ -21,9 +21,14 @@ namespace gmpm
 
   template <int dim>
   StepReport
-  ExplicitLeapfrog<dim>::step(const double dt, Grains &grains)
+  ExplicitLeapfrog<dim>::step(const double time,
+                              const double dt,
+                              Grains      &grains)
   {
-    transfer.update_stress_and_internal_force(dt, grains);
+    walls.set_time(time + dt);
+    prescribed_motion.set_time(time + dt);
+    transfer.internal_force(
+      dt, 1., ParticleGridTransfer<dim>::GridVelocity::current, true, grains);
 
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
@@ -44,6 +49,7 @@ namespace gmpm
       }
 
     StepReport report;
+    report.dt = dt;
     if (contact)
       {
         TimerOutput::Scope t(timer, "grain contact");
@@ -59,7 +65,8 @@ namespace gmpm
                                      grain.new_velocity());
       }
 
-    transfer.grid_to_particles(dt, grains);
+    report.lumped_mass_dissipation =
+      transfer.grid_to_particles(dt, 1., grains).lumped_mass_decrement;
     return report;
   }
 

@@ -66,6 +66,7 @@ namespace gmpm
       Materials::declare_parameters(prm, layout.n_materials);
       Grains<dim>::declare_parameters(prm, layout.n_grains);
       TimeIntegration<dim>::declare_parameters(prm);
+      ImplicitSolver::declare_parameters(prm);
       Boundary<dim>::declare_parameters(prm);
       Contact::declare_parameters(prm);
       Output::declare_parameters(prm);
@@ -81,6 +82,7 @@ namespace gmpm
       materials.parse_parameters(prm);
       grains.parse_parameters(prm);
       time.parse_parameters(prm);
+      implicit_solver.parse_parameters(prm);
       boundary.parse_parameters(prm);
       contact.parse_parameters(prm);
       output.parse_parameters(prm, filename);

@@ -13,9 +13,11 @@ namespace gmpm
       {
         prm.declare_entry("Integrator",
                           "explicit",
-                          Patterns::Selection("explicit"),
+                          Patterns::Selection("explicit|implicit"),
                           "Time integrator: explicit = the leapfrog scheme "
-                          "of Eqs. (44)-(47).");
+                          "of Eqs. (44)-(47); implicit = the theta scheme of "
+                          "Eqs. (38)-(43) solved by Jacobian-free "
+                          "Newton-Krylov (subsection 'Implicit solver').");
         prm.declare_entry("End time",
                           "1",
                           Patterns::Double(),
@@ -29,8 +31,11 @@ namespace gmpm
                           "CFL",
                           Patterns::Selection("CFL|fixed"),
                           "CFL: dt = min(alpha dx / s, eps_max / (de/dt)_max) "
-                          "each step, Eqs. (120)-(123); fixed: dt = 'Time "
-                          "step'.");
+                          "each step, Eqs. (120)-(123), and for the implicit "
+                          "integrator dt = min(k alpha dx / s, eps_max / "
+                          "(de/dt)_max), Eq. (119) with k = 'Implicit "
+                          "solver/Maximum time step factor'; fixed: dt = "
+                          "'Time step'.");
         prm.declare_entry("CFL number",
                           "0.25",
                           Patterns::Double(),
@@ -59,7 +64,9 @@ namespace gmpm
     {
       prm.enter_subsection("Time integration");
       {
-        integrator = Integrator::explicit_leapfrog;
+        integrator = prm.get("Integrator") == "explicit" ?
+                       Integrator::explicit_leapfrog :
+                       Integrator::implicit_theta;
         end_time   = prm.get_double("End time");
         require(end_time > 0,
                 "Time integration/End time",

@@ -1,3 +1,5 @@
+#include <gmpm/integrators/explicit_leapfrog.h>
+#include <gmpm/integrators/implicit_theta.h>
 #include <gmpm/io/grid_frame.h>
 #include <gmpm/io/particle_frame.h>
 #include <gmpm/parameters/pattern_tools.h>
@@ -79,6 +81,33 @@ namespace gmpm
          "DoFs of all grains' velocity fields (footprints only)"});
       columns.push_back({"footprint_rebuilds",
                          "footprint (DoF) rebuilds of all grains so far"});
+      columns.push_back(
+        {"theta_dissipation",
+         "energy removed by the theta - 1/2 term of Eq. (85) so far, >= 0 "
+         "(J; J/m); zero for the explicit scheme"});
+      columns.push_back(
+        {"lumped_mass_dissipation",
+         "energy removed by the lumped mass matrix so far, minus Eq. (84), "
+         ">= 0 (J; J/m)"});
+      columns.push_back({"dissipated_energy",
+                         "theta_dissipation + lumped_mass_dissipation + "
+                         "friction_dissipation (J; J/m)"});
+      columns.push_back(
+        {"energy_balance",
+         "(E + dissipated_energy - E^0) / E^0, zero if Eq. (85) holds "
+         "exactly (-)"});
+      columns.push_back(
+        {"newton_iterations",
+         "Newton iterations of the step leading to this row (all attempts)"});
+      columns.push_back(
+        {"linear_iterations", "GMRES iterations of that step (all attempts)"});
+      columns.push_back({"residual_evaluations",
+                         "evaluations of the residual (105) in that step, "
+                         "preconditioner included"});
+      columns.push_back(
+        {"nonlinear_residual",
+         "||F||_2 / F_scale at the end of that step, Eq. (96)"});
+      columns.push_back({"dt_halvings", "halvings of dt in that step (8.2)"});
       return columns;
     }
   } // namespace
@@ -106,13 +135,24 @@ namespace gmpm
                                                     prescribed_motion) :
                 nullptr)
     , walls(parameters.boundary)
-    , integrator(transfer,
-                 contact.get(),
-                 walls,
-                 prescribed_motion,
-                 parameters.time.gravity,
-                 timer)
   {
+    if (prm.time.integrator == parameters::Integrator::implicit_theta)
+      integrator = std::make_unique<ImplicitTheta<dim>>(transfer,
+                                                        contact.get(),
+                                                        walls,
+                                                        prescribed_motion,
+                                                        prm.time.gravity,
+                                                        grid.n_node_colours(),
+                                                        prm.implicit_solver,
+                                                        communicator,
+                                                        timer);
+    else
+      integrator = std::make_unique<ExplicitLeapfrog<dim>>(transfer,
+                                                           contact.get(),
+                                                           walls,
+                                                           prescribed_motion,
+                                                           prm.time.gravity,
+                                                           timer);
     grain_fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
     grain_fe.push_back(FE_Nothing<dim>(dim));
     for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
@@ -149,7 +189,10 @@ namespace gmpm
     for (const auto &m : materials)
       s = std::max(s, m->wave_speed());
     double dt = prm.time.cfl_number * dx / s; // Eq. (122)
-    if (max_strain_rate > 0)                  // Eq. (123)
+    if (prm.time.integrator == parameters::Integrator::implicit_theta)
+      dt = std::min(prm.implicit_solver.max_time_step_factor * dt,
+                    time_step_limit);
+    if (max_strain_rate > 0) // Eqs. (119), (123)
       dt = std::min(dt, prm.time.max_strain_increment / max_strain_rate);
     return dt;
   }
@@ -200,6 +243,23 @@ namespace gmpm
       }
     row.push_back(dofs);
     row.push_back(rebuilds);
+    const double theta_dissipation =
+      Utilities::MPI::sum(accumulated_theta_dissipation, communicator);
+    const double lumped_mass_dissipation =
+      Utilities::MPI::sum(accumulated_lumped_mass_dissipation, communicator);
+    const double dissipated =
+      theta_dissipation + lumped_mass_dissipation - sums[3];
+    row.push_back(theta_dissipation);
+    row.push_back(lumped_mass_dissipation);
+    row.push_back(dissipated);
+    row.push_back(initial_energy > 0 ?
+                    (E + dissipated - initial_energy) / initial_energy :
+                    0.);
+    row.push_back(report.solver.newton_iterations);
+    row.push_back(report.solver.linear_iterations);
+    row.push_back(report.solver.residual_evaluations);
+    row.push_back(report.solver.relative_residual);
+    row.push_back(report.halvings);
     return row;
   }
 
@@ -279,17 +339,29 @@ namespace gmpm
           transfer.particles_to_grid(grains, contact != nullptr);
         }
     }
-    const EnergyBalance<dim> initial = energy_balance();
-    initial_energy                   = initial.total();
+    const EnergyBalance<dim> initial    = energy_balance();
+    initial_energy                      = initial.total();
+    accumulated_contact                 = ContactLedger();
+    accumulated_theta_dissipation       = 0;
+    accumulated_lumped_mass_dissipation = 0;
+    time_step_limit                     = std::numeric_limits<double>::max();
     statistics->write_row(statistics_row(0, 0., 0., initial, StepReport()));
-    accumulated_contact = ContactLedger();
     if (vtu)
       {
         TimerOutput::Scope t(timer, "output");
         write_frames(0.);
       }
-    summary = RunSummary{
-      0, 0., initial_energy, initial_energy, 0., 0., initial.n_points};
+    summary     = RunSummary{0,
+                         0.,
+                         initial_energy,
+                         initial_energy,
+                         0.,
+                         0.,
+                         initial.n_points,
+                         0,
+                         0,
+                         0,
+                         0};
     time        = 0;
     step        = 0;
     next_output = prm.output.output_interval;
@@ -306,17 +378,27 @@ namespace gmpm
     double dt;
     {
       TimerOutput::Scope t(timer, "strain rates and time step");
-      dt = time_step(transfer.compute_strain_rates(grains));
+      dt = time_step(transfer.max_strain_rate(grains));
     }
     if (time + dt > end_time - time_eps)
       dt = end_time - time;
     StepReport report;
-    walls.set_time(time + dt);
-    prescribed_motion.set_time(time + dt);
     {
-      TimerOutput::Scope t(timer, "explicit step");
-      report = integrator.step(dt, grains);
+      TimerOutput::Scope t(timer, "time step");
+      report = integrator->step(time, dt, grains);
     }
+    dt = report.dt;
+    // After halvings dt grows back by at most a factor 2 per step.
+    time_step_limit =
+      report.halvings > 0 ?
+        2 * dt :
+        std::min(2 * time_step_limit, std::numeric_limits<double>::max() / 4);
+    accumulated_theta_dissipation += report.theta_dissipation;
+    accumulated_lumped_mass_dissipation += report.lumped_mass_dissipation;
+    summary.newton_iterations += report.solver.newton_iterations;
+    summary.linear_iterations += report.solver.linear_iterations;
+    summary.residual_evaluations += report.solver.residual_evaluations;
+    summary.halvings += report.halvings;
     accumulated_contact.normal_work +=
       report.grain_contact.normal_work + report.walls.normal_work;
     accumulated_contact.friction_work +=
@@ -385,6 +467,16 @@ namespace gmpm
           << "; " << double(summary.n_points) * step / summary.loop_seconds
           << " particle-steps/s; points lost through open sides: "
           << points.n_lost_points() << std::endl;
+    if (prm.time.integrator == parameters::Integrator::implicit_theta)
+      pcout << "Implicit solver totals (Table I): Newton iterations "
+            << summary.newton_iterations << ", linear iterations "
+            << summary.linear_iterations << ", linear its./Newton it. "
+            << (summary.newton_iterations > 0 ?
+                  double(summary.linear_iterations) /
+                    summary.newton_iterations :
+                  0.)
+            << ", residual evaluations " << summary.residual_evaluations
+            << ", dt halvings " << summary.halvings << std::endl;
     return summary;
   }
 

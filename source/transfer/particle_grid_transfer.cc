@@ -156,25 +156,19 @@ namespace gmpm
 
   template <int dim>
   double
-  ParticleGridTransfer<dim>::compute_strain_rates(const Grains &grains)
+  ParticleGridTransfer<dim>::max_strain_rate(const Grains &grains) const
   {
     std::vector<const double *> velocity(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       velocity[g] = grains[g]->velocity().begin();
 
     double max_rate_square = 0;
-    for (PointCache &c : cache)
+    for (const PointCache &c : cache)
       {
-        const double  *v = velocity[c.grain];
-        Tensor<2, dim> grad_v;
-        for (unsigned int k = 0; k < n_nodes; ++k)
-          for (unsigned int d = 0; d < dim; ++d)
-            grad_v[d] += v[c.dofs[k * dim + d]] * c.shape_grad[k];
-        // Eq. (19).
-        c.strain_rate = symmetrize(grad_v);
+        const SymmetricTensor<2, dim> rate =
+          strain_rate(c, velocity[c.grain]); // Eq. (19)
         // Eq. (120): (1/4)(grad v + grad v^T) : (grad v + grad v^T).
-        max_rate_square =
-          std::max(max_rate_square, c.strain_rate * c.strain_rate);
+        max_rate_square = std::max(max_rate_square, rate * rate);
       }
     return std::sqrt(
       Utilities::MPI::max(max_rate_square,
@@ -183,15 +177,35 @@ namespace gmpm
 
 
   template <int dim>
-  void
-  ParticleGridTransfer<dim>::update_stress_and_internal_force(const double dt,
-                                                              Grains &grains)
+  SymmetricTensor<2, dim>
+  ParticleGridTransfer<dim>::strain_rate(const PointCache &c,
+                                         const double     *v) const
+  {
+    Tensor<2, dim> grad_v;
+    for (unsigned int k = 0; k < n_nodes; ++k)
+      for (unsigned int d = 0; d < dim; ++d)
+        grad_v[d] += v[c.dofs[k * dim + d]] * c.shape_grad[k];
+    return symmetrize(grad_v);
+  }
+
+
+  template <int dim>
+  double
+  ParticleGridTransfer<dim>::internal_force(const double       dt,
+                                            const double       theta,
+                                            const GridVelocity field,
+                                            const bool         commit,
+                                            Grains            &grains)
   {
     using PP = PointProperties<dim>;
+    std::vector<const double *>            velocity(grains.size());
     std::vector<double *>                  force(grains.size());
     std::vector<std::array<double *, dim>> stress(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
+        velocity[g]        = field == GridVelocity::current ?
+                               grains[g]->velocity().begin() :
+                               grains[g]->new_velocity().begin();
         grains[g]->force() = 0;
         force[g]           = grains[g]->force().begin();
         if (grains[g]->has_stress())
@@ -202,23 +216,35 @@ namespace gmpm
             }
       }
 
+    double strain_work = 0;
     for (PointCache &c : cache)
       {
-        double                       *q  = c.properties;
-        const SymmetricTensor<2, dim> de = dt * c.strain_rate; // Eq. (46)
-        q[PP::volume] *= 1. + trace(de);                       // Eq. (44)
+        double                       *q = c.properties;
+        const SymmetricTensor<2, dim> de =
+          dt * strain_rate(c, velocity[c.grain]); // Eqs. (38), (46)
+        const double                  V0     = q[PP::volume];
+        const double                  V1     = V0 * (1. + trace(de)); // (39)
+        const SymmetricTensor<2, dim> sigma0 = PP::get_tensor(q, PP::stress);
+        const SymmetricTensor<2, dim> sigma1 =
+          materials[grain_material[c.grain]]->updated_stress(sigma0,
+                                                             de); // (40)
+        const bool   centred = theta < 1;
+        const double V       = centred ? theta * V1 + (1 - theta) * V0 : V1;
         const SymmetricTensor<2, dim> sigma =
-          materials[grain_material[c.grain]]->updated_stress(
-            PP::get_tensor(q, PP::stress), de); // Eq. (45)
-        PP::set_tensor(q, PP::stress, sigma);
-        PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
+          centred ? theta * sigma1 + (1 - theta) * sigma0 : sigma1;
+        if (commit)
+          {
+            q[PP::volume] = V1;
+            PP::set_tensor(q, PP::stress, sigma1);
+            PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
+            strain_work += V * ((sigma1 - sigma0) * de);
+          }
 
-        // First term of Eq. (47): -sum_p grad_pi . sigma_p V_p.
+        // First term of Eqs. (41), (47): -sum_p grad_pi . sigma_p V_p.
         double *f = force[c.grain];
         for (unsigned int k = 0; k < n_nodes; ++k)
           {
-            const Tensor<1, dim> f_k =
-              -q[PP::volume] * (sigma * c.shape_grad[k]);
+            const Tensor<1, dim> f_k = -V * (sigma * c.shape_grad[k]);
             for (unsigned int d = 0; d < dim; ++d)
               f[c.dofs[k * dim + d]] += f_k[d];
           }
@@ -237,12 +263,14 @@ namespace gmpm
           for (unsigned int d = 0; d < dim; ++d)
             grain->assemble(grain->stress_row(d));
       }
+    return strain_work;
   }
 
 
   template <int dim>
-  void
+  typename ParticleGridTransfer<dim>::TransferEnergy
   ParticleGridTransfer<dim>::grid_to_particles(const double  dt,
+                                               const double  theta,
                                                const Grains &grains)
   {
     using PP = PointProperties<dim>;
@@ -253,20 +281,27 @@ namespace gmpm
         v1[g] = grains[g]->new_velocity().begin();
       }
 
-    auto        &handler = points.handler();
-    unsigned int j       = 0;
-    std::string  failure;
+    TransferEnergy energy;
+    auto          &handler = points.handler();
+    unsigned int   j       = 0;
+    std::string    failure;
     for (auto particle = handler.begin(); particle != handler.end();
          ++particle, ++j)
       {
         const PointCache &c = cache[j];
         Tensor<1, dim>    dv, x_velocity;
+        double            nodal_dv_square = 0;
         for (unsigned int k = 0; k < n_nodes; ++k)
           for (unsigned int d = 0; d < dim; ++d)
             {
-              const unsigned int i = c.dofs[k * dim + d];
-              dv[d] += c.shape_value[k] * (v1[c.grain][i] - v0[c.grain][i]);
-              x_velocity[d] += c.shape_value[k] * v1[c.grain][i];
+              const unsigned int i    = c.dofs[k * dim + d];
+              const double       dv_i = v1[c.grain][i] - v0[c.grain][i];
+              const double       v_i  = theta == 1 ? v1[c.grain][i] :
+                                                     theta * v1[c.grain][i] +
+                                                (1 - theta) * v0[c.grain][i];
+              dv[d] += c.shape_value[k] * dv_i;
+              x_velocity[d] += c.shape_value[k] * v_i;
+              nodal_dv_square += c.shape_value[k] * dv_i * dv_i;
             }
         if (!std::isfinite(dv.norm_square() + x_velocity.norm_square()) &&
             failure.empty())
@@ -277,6 +312,11 @@ namespace gmpm
                   << ") took a non-finite velocity from the grid";
             failure = where.str();
           }
+        const double m_p = c.properties[PP::mass];
+        energy.grid_velocity_change += m_p * nodal_dv_square;
+        // Eq. (84), with the sign that makes it a dissipated energy.
+        energy.lumped_mass_decrement +=
+          0.5 * m_p * (nodal_dv_square - dv.norm_square());
         for (unsigned int d = 0; d < dim; ++d)
           c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
         particle->set_location(
@@ -292,12 +332,13 @@ namespace gmpm
                           comm);
     AssertThrow(failed_rank == Utilities::MPI::n_mpi_processes(comm),
                 ExcMessage(
-                  "The explicit step became unstable: on rank " +
+                  "The time step became unstable: on rank " +
                   std::to_string(failed_rank) + ", " +
                   (failure.empty() ? std::string("a point") : failure) +
                   ". Lower 'Time integration/CFL number' or 'Maximum strain "
                   "increment'."));
     points.sort_into_cells();
+    return energy;
   }
 
 

@@ -60,13 +60,33 @@ namespace gmpm
                  const std::vector<unsigned int> &grain_material,
                  const PrescribedMotion<dim>     &prescribed_motion);
 
+    /** What an apply() call is for. */
+    enum class Evaluation
+    {
+      /** The correction of a step (explicit, or implicit at the solution):
+       *  failed bonds break. */
+      final,
+      /** A trial state of the implicit solve: no bond breaks. */
+      trial,
+      /** As trial, and record the centre-of-mass velocity of every contact
+       *  node for the frozen evaluations that follow. */
+      trial_and_freeze,
+      /**
+       * The contact force f~ of the simplified residual, Eq. (114): the
+       * recorded centre-of-mass velocities, and each grain corrected on its
+       * own (no momentum exchange at the node), so that grains decouple.
+       */
+      frozen
+    };
+
     /**
      * Correct the locally owned entries of each grain's new_momentum()
      * (whose ghosts must be up to date, as must those of mass(),
-     * mass_gradient() and point_volume()), phi = 1.
+     * mass_gradient() and point_volume()): phi = 1 for the explicit step,
+     * phi = theta when new_momentum() holds the trial momentum at n + theta.
      */
     ContactLedger
-    apply(Grains &grains);
+    apply(Grains &grains, const Evaluation evaluation = Evaluation::final);
 
     /** Pairs of grains bonded now (the same on every rank). */
     unsigned int
@@ -132,6 +152,9 @@ namespace gmpm
     unsigned int                                    n_debonded   = 0;
     /** Pairs whose bond failed in this step, flattened. */
     std::vector<unsigned int> broken;
+    /** Centre-of-mass velocity of each corrected node group, recorded by
+     *  Evaluation::trial_and_freeze. */
+    std::vector<Tensor<1, dim>> frozen_velocity;
   };
 } // namespace gmpm
 

@@ -150,6 +150,20 @@ namespace gmpm
     void
     velocity_from_momentum(const Vector &p, Vector &v) const;
 
+    /**
+     * Make @p v, set on its locally owned entries, whole: ghosts, and
+     * periodic images take the value of their node. Collective.
+     */
+    void
+    distribute(Vector &v) const;
+
+    /**
+     * Probing colour of local DoF @p i: the grid node colour
+     * (BackgroundGrid::node_colour()) times dim plus the component.
+     */
+    unsigned int
+    dof_colour(const unsigned int i) const;
+
     const std::vector<WallDof> &
     wall_dofs() const;
 
@@ -183,6 +197,7 @@ namespace gmpm
     std::vector<unsigned int> cell_dof_table;
     std::vector<WallDof>      walls;
     std::vector<unsigned int> grid_index;
+    std::vector<unsigned int> colour;
     PeriodicNodes<dim>        periodic_nodes;
 
     Vector nodal_mass;

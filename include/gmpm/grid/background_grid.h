@@ -79,13 +79,32 @@ namespace gmpm
     ArrayView<const unsigned int>
     vertex_neighbourhood(const unsigned int active_cell_index) const;
 
+    /**
+     * Probing colour of the grid node at @p vertex: nodes of one colour
+     * are at least three nodes apart in every direction, also across
+     * periodic sides, so they never share a cell (Eq. (115) in 2D: 9
+     * colours, 3 per direction; 4 in a periodic direction whose number of
+     * cells leaves 1 modulo 3).
+     */
+    unsigned int
+    node_colour(const Point<dim> &vertex) const;
+
+    /** Number of node colours. */
+    unsigned int
+    n_node_colours() const;
+
   private:
+    /** Node colours along direction @p d. */
+    unsigned int
+    n_node_colours(const unsigned int d) const;
+
     parallel::distributed::Triangulation<dim> tria;
     MappingCartesian<dim>                     cartesian_mapping;
     Tensor<1, dim>                            h;
     Point<dim>                                lower;
     Point<dim>                                upper;
     std::array<bool, dim>                     periodic;
+    std::array<unsigned int, dim>             n_cells;
 
     /** Compressed rows of vertex_neighbourhood(). */
     std::vector<unsigned int> neighbourhood_start;

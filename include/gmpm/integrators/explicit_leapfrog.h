@@ -5,6 +5,7 @@
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
+#include <gmpm/integrators/time_integrator.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
 
 #include <deal.II/base/tensor.h>
@@ -12,13 +13,6 @@
 
 namespace gmpm
 {
-  /** What the contact and wall corrections of one step did. */
-  struct StepReport
-  {
-    ContactLedger grain_contact;
-    ContactLedger walls;
-  };
-
   /**
    * The explicit leapfrog step of Section 3.3, Eqs. (44)-(47), (42)-(43),
    * starting from grid fields already transferred from the particles:
@@ -31,30 +25,29 @@ namespace gmpm
    * 4. particles take the velocity increment (43) and move with v^1 (42).
    */
   template <int dim>
-  class ExplicitLeapfrog
+  class ExplicitLeapfrog : public TimeIntegrator<dim>
   {
   public:
-    using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
+    using typename TimeIntegrator<dim>::Grains;
 
     /** @p contact may be null (a single grain needs none). */
-    ExplicitLeapfrog(ParticleGridTransfer<dim>   &transfer,
-                     GrainContact<dim>           *contact,
-                     const Walls<dim>            &walls,
-                     const PrescribedMotion<dim> &prescribed_motion,
-                     const Tensor<1, dim>        &gravity,
-                     TimerOutput                 &timer);
+    ExplicitLeapfrog(ParticleGridTransfer<dim> &transfer,
+                     GrainContact<dim>         *contact,
+                     Walls<dim>                &walls,
+                     PrescribedMotion<dim>     &prescribed_motion,
+                     const Tensor<1, dim>      &gravity,
+                     TimerOutput               &timer);
 
-    /** Advance by @p dt. */
     StepReport
-    step(const double dt, Grains &grains);
+    step(const double time, const double dt, Grains &grains) override;
 
   private:
-    ParticleGridTransfer<dim>   &transfer;
-    GrainContact<dim>           *contact;
-    const Walls<dim>            &walls;
-    const PrescribedMotion<dim> &prescribed_motion;
-    const Tensor<1, dim>         gravity;
-    TimerOutput                 &timer;
+    ParticleGridTransfer<dim> &transfer;
+    GrainContact<dim>         *contact;
+    Walls<dim>                &walls;
+    PrescribedMotion<dim>     &prescribed_motion;
+    const Tensor<1, dim>       gravity;
+    TimerOutput               &timer;
   };
 } // namespace gmpm
 

@@ -5,6 +5,7 @@
 #include <gmpm/parameters/contact.h>
 #include <gmpm/parameters/geometry.h>
 #include <gmpm/parameters/grains.h>
+#include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/parameters/materials.h>
 #include <gmpm/parameters/output.h>
 #include <gmpm/parameters/time_integration.h>
@@ -39,6 +40,7 @@ namespace gmpm
       Materials            materials;
       Grains<dim>          grains;
       TimeIntegration<dim> time;
+      ImplicitSolver       implicit_solver;
       Boundary<dim>        boundary;
       Contact              contact;
       Output               output;

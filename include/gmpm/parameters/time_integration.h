@@ -12,7 +12,8 @@ namespace gmpm
 
     enum class Integrator
     {
-      explicit_leapfrog
+      explicit_leapfrog,
+      implicit_theta
     };
 
     enum class TimeStepControl

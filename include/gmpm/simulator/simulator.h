@@ -7,7 +7,7 @@
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/fields/grid_nodes.h>
 #include <gmpm/grid/background_grid.h>
-#include <gmpm/integrators/explicit_leapfrog.h>
+#include <gmpm/integrators/time_integrator.h>
 #include <gmpm/io/statistics_file.h>
 #include <gmpm/io/vtu_series.h>
 #include <gmpm/materials/material_model.h>
@@ -38,6 +38,11 @@ namespace gmpm
     /** Wall seconds spent in the time loop. */
     double             loop_seconds;
     unsigned long long n_points;
+    /** Implicit solver totals (Table I), zero for the explicit scheme. */
+    unsigned long long newton_iterations;
+    unsigned long long linear_iterations;
+    unsigned long long residual_evaluations;
+    unsigned long long halvings;
   };
 
   /**
@@ -112,7 +117,7 @@ namespace gmpm
     PrescribedMotion<dim>                            prescribed_motion;
     std::unique_ptr<GrainContact<dim>>               contact;
     Walls<dim>                                       walls;
-    ExplicitLeapfrog<dim>                            integrator;
+    std::unique_ptr<TimeIntegrator<dim>>             integrator;
 
     std::unique_ptr<StatisticsFile> statistics;
     std::unique_ptr<VtuSeries>      particle_series;
@@ -123,7 +128,12 @@ namespace gmpm
     double       next_output;
     double       initial_energy;
     /** This rank's contact work summed over all steps so far. */
-    ContactLedger                         accumulated_contact;
+    ContactLedger accumulated_contact;
+    /** This rank's theta and lumped-mass dissipation so far, Eq. (85). */
+    double accumulated_theta_dissipation;
+    double accumulated_lumped_mass_dissipation;
+    /** Upper bound on dt while it grows back after halvings (s). */
+    double                                time_step_limit;
     RunSummary                            summary;
     std::chrono::steady_clock::time_point start;
     std::chrono::steady_clock::time_point last_progress;

@@ -55,42 +55,77 @@ namespace gmpm
     particles_to_grid(Grains &grains, const bool contact_fields) const;
 
     /**
-     * Rate of strain at every point from the grid velocity v^0, Eq. (19),
-     * cached for the stress update. Returns the largest (de/dt)_max of
-     * Eq. (120) over all ranks.
+     * Largest rate of strain (de/dt)_max of Eq. (120) over all points and
+     * ranks, from the grid velocity v^0, Eq. (19).
      */
     double
-    compute_strain_rates(const Grains &grains);
+    max_strain_rate(const Grains &grains) const;
+
+    /** Which grid velocity drives internal_force(). */
+    enum class GridVelocity
+    {
+      /** velocity(): v^0 (explicit step). */
+      current,
+      /** new_velocity(): a trial v^theta (implicit step). */
+      trial
+    };
 
     /**
-     * Explicit stress update and internal force: the strain increment
-     * (46), volume (44) and stress (45) of every point, then
-     * f_gi = -sum_p grad_pi . sigma_p V_p, the first term of Eq. (47),
-     * summed over ranks into each grain's force vector.
+     * Internal force f_gi = -sum_p grad_pi . sigma_p^theta V_p^theta, the
+     * first term of Eqs. (41) and (47), summed over ranks into each
+     * grain's force(): the strain increment (38) from the grid velocity
+     * @p field over @p dt, the volume (39) and stress (40) at level 1, and
+     * sigma^theta = theta sigma^1 + (1 - theta) sigma^0 (likewise V). With
+     * theta = 1 and the current velocity this is the explicit update
+     * (44)-(46). Bonds get the mass-weighted nodal stress of sigma^theta.
+     *
+     * With @p commit the points take e^1, V^1 and sigma^1, and the result
+     * is this rank's sum_p V_p^theta (sigma^1 - sigma^0) : (e^1 - e^0), the
+     * strain part of the theta - 1/2 term of Eq. (85); otherwise no point
+     * changes and the result is 0.
      */
-    void
-    update_stress_and_internal_force(const double dt, Grains &grains);
+    double
+    internal_force(const double       dt,
+                   const double       theta,
+                   const GridVelocity field,
+                   const bool         commit,
+                   Grains            &grains);
+
+    /** What grid_to_particles() measured for Eq. (85), on this rank. */
+    struct TransferEnergy
+    {
+      /** sum_p m_p sum_i s_ip |v_i^1 - v_i^0|^2 = sum_i m_i |dv_i|^2. */
+      double grid_velocity_change = 0;
+      /** -L of Eq. (84): the lumped-mass decrement, >= 0. */
+      double lumped_mass_decrement = 0;
+    };
 
     /**
      * Eqs. (42)-(43) with the grid velocities v^0 (velocity()) and v^1
      * (new_velocity()): v_p += sum_i s_ip (v_i^1 - v_i^0) and
-     * x_p += dt sum_i s_ip v_i^1; then the points are sorted into cells.
+     * x_p += dt sum_i s_ip v_i^theta, v^theta = theta v^1 + (1 - theta)
+     * v^0; then the points are sorted into cells.
      */
-    void
-    grid_to_particles(const double dt, const Grains &grains);
+    TransferEnergy
+    grid_to_particles(const double  dt,
+                      const double  theta,
+                      const Grains &grains);
 
 
   private:
     struct PointCache
     {
-      double                 *properties;
-      const unsigned int     *dofs;
-      unsigned int            grain;
-      unsigned int            cell;
-      double                  shape_value[n_nodes];
-      Tensor<1, dim>          shape_grad[n_nodes];
-      SymmetricTensor<2, dim> strain_rate;
+      double             *properties;
+      const unsigned int *dofs;
+      unsigned int        grain;
+      unsigned int        cell;
+      double              shape_value[n_nodes];
+      Tensor<1, dim>      shape_grad[n_nodes];
     };
+
+    /** Symmetric gradient of the grain velocity @p v at a point, (19). */
+    SymmetricTensor<2, dim>
+    strain_rate(const PointCache &c, const double *v) const;
 
     const BackgroundGrid<dim>                              &grid;
     MaterialPoints<dim>                                    &points;

@@ -1,0 +1,60 @@
+#ifndef gmpm_integrators_implicit_theta_h
+#define gmpm_integrators_implicit_theta_h
+
+#include <gmpm/contact/grain_contact.h>
+#include <gmpm/contact/prescribed_motion.h>
+#include <gmpm/contact/walls.h>
+#include <gmpm/integrators/time_integrator.h>
+#include <gmpm/parameters/implicit_solver.h>
+#include <gmpm/solvers/newton_krylov.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
+
+namespace gmpm
+{
+  /**
+   * The implicit theta scheme, Eqs. (38)-(43): the grid velocities
+   * v^theta of all grains solve ThetaResidual = 0 by Jacobian-free
+   * Newton-Krylov (Sections 5-7); then the points take the strain, volume
+   * and stress at level 1, the velocity increment (43) and move with
+   * v^theta (42). If Newton fails, dt is halved and the step retried from
+   * the same committed state (Section 8.2), up to 'Maximum halvings'
+   * times; after that the step throws a message naming the time, dt and
+   * the failure.
+   */
+  template <int dim>
+  class ImplicitTheta : public TimeIntegrator<dim>
+  {
+  public:
+    using typename TimeIntegrator<dim>::Grains;
+
+    /** @p contact may be null. */
+    ImplicitTheta(ParticleGridTransfer<dim>        &transfer,
+                  GrainContact<dim>                *contact,
+                  Walls<dim>                       &walls,
+                  PrescribedMotion<dim>            &prescribed_motion,
+                  const Tensor<1, dim>             &gravity,
+                  const unsigned int                n_node_colours,
+                  const parameters::ImplicitSolver &parameters,
+                  const MPI_Comm                    communicator,
+                  TimerOutput                      &timer);
+
+    StepReport
+    step(const double time, const double dt, Grains &grains) override;
+
+  private:
+    ParticleGridTransfer<dim>        &transfer;
+    GrainContact<dim>                *contact;
+    Walls<dim>                       &walls;
+    PrescribedMotion<dim>            &prescribed_motion;
+    const Tensor<1, dim>              gravity;
+    const unsigned int                n_node_colours;
+    const parameters::ImplicitSolver &parameters;
+    const solvers::NewtonKrylov       solver;
+    TimerOutput                      &timer;
+  };
+} // namespace gmpm
+
+#endif

@@ -1,0 +1,129 @@
+#ifndef gmpm_integrators_theta_residual_h
+#define gmpm_integrators_theta_residual_h
+
+#include <gmpm/contact/grain_contact.h>
+#include <gmpm/contact/prescribed_motion.h>
+#include <gmpm/contact/walls.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/integrators/time_integrator.h>
+#include <gmpm/solvers/nonlinear_system.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <deal.II/base/tensor.h>
+
+namespace gmpm
+{
+  /**
+   * The nonlinear residual of one implicit theta step, Section 6.
+   *
+   * Unknowns: the grid velocity v^theta = theta v^1 + (1 - theta) v^0 of
+   * every grain at its locally owned nodes with mass (not periodic images,
+   * not driven grains, whose velocity is prescribed), concatenated grain
+   * by grain and component by component, Eqs. (92)-(95).
+   *
+   * Residual at node i of grain g, Eq. (105) times theta dt:
+   *   F_gi = m_gi v_gi^theta - [m_gi v_gi^0 + theta dt (f_gi + m_gi g)
+   *          + contact and wall correction],
+   * with f_gi the internal force from the trial stresses and volumes at
+   * n + theta, Eqs. (38)-(41), and the correction of Eqs. (49)-(55) with
+   * phi = theta. F is a momentum, so ||F|| / (V_char sum_p m_p) of Eqs.
+   * (96), (106) is dimensionless. It is mass weighted: nodes of tiny mass
+   * at grain edges give tiny rows, not stiff ones.
+   *
+   * Evaluating the residual changes only scratch fields of the grains
+   * (new_velocity(), new_momentum(), force(), nodal stress), never the
+   * material points: the shape functions cached by the transfer's locate()
+   * are reused, and commit() alone updates the points' state.
+   */
+  template <int dim>
+  class ThetaResidual : public solvers::NonlinearSystem
+  {
+  public:
+    using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
+
+    /**
+     * The walls and prescribed motion must be set to time n + theta.
+     * @p n_node_colours as BackgroundGrid::n_node_colours().
+     */
+    ThetaResidual(ParticleGridTransfer<dim>   &transfer,
+                  GrainContact<dim>           *contact,
+                  const Walls<dim>            &walls,
+                  const PrescribedMotion<dim> &prescribed_motion,
+                  const Tensor<1, dim>        &gravity,
+                  const unsigned int           n_node_colours,
+                  Grains                      &grains,
+                  const double                 dt,
+                  const double                 theta);
+
+    unsigned int
+    n_local_unknowns() const override;
+
+    void
+    residual(const double *x, double *F, const Residual kind) override;
+
+    unsigned int
+    colour(const unsigned int i) const override;
+
+    unsigned int
+    n_colours() const override;
+
+    /** The lumped mass m_gi: the Jacobian's diagonal as dt -> 0. */
+    double
+    fallback_diagonal(const unsigned int i) const override;
+
+    /** The predictor v^theta = v^0 at the unknowns. */
+    std::vector<double>
+    initial_guess() const;
+
+    /** sum_p m_p over all ranks (for F_scale, Eq. (106)). */
+    double
+    total_mass() const;
+
+    /**
+     * The solution @p x becomes the step: stresses, strains and volumes
+     * of the points move to level 1, bonds that fail break, and each
+     * grain's new_velocity() holds v^1 = (v^theta - (1 - theta) v^0) /
+     * theta. Returns the contact and wall ledgers (the work over the whole
+     * step: the corrections act on the momentum at n + theta, so their work
+     * is divided by theta, Eq. (74)) and this rank's strain part of the
+     * theta term of Eq. (85) in theta_dissipation, before the factor
+     * theta - 1/2.
+     */
+    StepReport
+    commit(const std::vector<double> &x);
+
+  private:
+    struct Unknown
+    {
+      unsigned int grain;
+      unsigned int dof;
+    };
+
+    /** Put v^theta from @p x (and the prescribed velocities) into every
+     *  grain's new_velocity(), ghosts and periodic images included. */
+    void
+    set_trial_velocity(const double *x);
+
+    /**
+     * The trial momentum m v^0 + theta dt (f + m g) of every grain into
+     * new_momentum() (the prescribed one for driven grains), then the
+     * contact and wall corrections.
+     */
+    StepReport
+    corrected_momentum(
+      const typename GrainContact<dim>::Evaluation evaluation) const;
+
+    ParticleGridTransfer<dim>   &transfer;
+    GrainContact<dim>           *contact;
+    const Walls<dim>            &walls;
+    const PrescribedMotion<dim> &prescribed_motion;
+    const Tensor<1, dim>         gravity;
+    const unsigned int           n_node_colours;
+    Grains                      &grains;
+    const double                 dt;
+    const double                 theta;
+    std::vector<Unknown>         unknowns;
+  };
+} // namespace gmpm
+
+#endif

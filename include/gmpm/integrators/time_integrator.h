@@ -1,0 +1,54 @@
+#ifndef gmpm_integrators_time_integrator_h
+#define gmpm_integrators_time_integrator_h
+
+#include <gmpm/contact/contact_ledger.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/solvers/newton_krylov.h>
+
+#include <memory>
+#include <vector>
+
+namespace gmpm
+{
+  /** What one time step did. Energies are this rank's share. */
+  struct StepReport
+  {
+    /** The time step taken (s): the one asked for, or a halving of it. */
+    double        dt = 0;
+    ContactLedger grain_contact;
+    ContactLedger walls;
+    /**
+     * (theta - 1/2) [sum_i m_i |v_i^1 - v_i^0|^2 + sum_p V_p (sigma^1 -
+     * sigma^0) : (e^1 - e^0)], the theta term of Eq. (85) (J; J/m in 2D);
+     * zero for the explicit scheme.
+     */
+    double theta_dissipation = 0;
+    /** -L, the lumped-mass decrement of Eq. (84), >= 0 (J; J/m). */
+    double lumped_mass_dissipation = 0;
+    /** Newton-Krylov totals over all attempts (implicit only). */
+    solvers::SolveReport solver;
+    /** Times dt was halved in this step (Section 8.2). */
+    unsigned int halvings = 0;
+  };
+
+
+  /**
+   * A time step from grid fields already transferred from the particles
+   * (Section 3.3): it ends with the points moved and their velocities,
+   * stresses and volumes updated.
+   */
+  template <int dim>
+  class TimeIntegrator
+  {
+  public:
+    using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
+
+    virtual ~TimeIntegrator() = default;
+
+    /** Advance from @p time by @p dt, or by less if it must halve. */
+    virtual StepReport
+    step(const double time, const double dt, Grains &grains) = 0;
+  };
+} // namespace gmpm
+
+#endif

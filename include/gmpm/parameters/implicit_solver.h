@@ -1,0 +1,65 @@
+#ifndef gmpm_parameters_implicit_solver_h
+#define gmpm_parameters_implicit_solver_h
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    using namespace dealii;
+
+    enum class ForcingTerm
+    {
+      /** eta = gamma in every Newton iteration, Eqs. (103)-(104). */
+      constant,
+      /** Eisenstat-Walker choice 2: eta_k = 0.9 (|F_k| / |F_k-1|)^2. */
+      eisenstat_walker
+    };
+
+    enum class Preconditioner
+    {
+      none,
+      /** Weighted Jacobi on the simplified residual, Section 7.1. */
+      weighted_jacobi
+    };
+
+    /**
+     * Subsection "Implicit solver": the theta scheme (38)-(43) and its
+     * Jacobian-free Newton-Krylov solution (Sections 5-8.2). Used when
+     * "Time integration/Integrator" is implicit.
+     */
+    struct ImplicitSolver
+    {
+      /** theta in Eqs. (38)-(41), 1/2 <= theta <= 1. */
+      double theta;
+      /** tol in Eq. (96). */
+      double tolerance;
+      /** V_char in F_scale = V_char sum_p m_p, Eq. (106) (m/s). */
+      double       characteristic_velocity;
+      unsigned int max_newton_iterations;
+      /** Krylov vectors (GMRES iterations) per Newton iteration. */
+      unsigned int max_linear_iterations;
+      ForcingTerm  forcing_term_method;
+      /** gamma in Eq. (103). */
+      double forcing_term;
+      /** b in the finite-difference step (102). */
+      double         perturbation;
+      Preconditioner preconditioner;
+      unsigned int   jacobi_sweeps;
+      /** w in Eq. (112). */
+      double jacobi_weight;
+      /** k in dt <= k dt_exp (Tables III, V, VII). */
+      double max_time_step_factor;
+      /** Halvings of dt allowed in one step after Newton fails (8.2). */
+      unsigned int max_halvings;
+
+      static void
+      declare_parameters(ParameterHandler &prm);
+      void
+      parse_parameters(ParameterHandler &prm);
+    };
+  } // namespace parameters
+} // namespace gmpm
+
+#endif

@@ -1,0 +1,111 @@
+#include <gmpm/integrators/implicit_theta.h>
+#include <gmpm/integrators/theta_residual.h>
+
+#include <sstream>
+
+namespace gmpm
+{
+  template <int dim>
+  ImplicitTheta<dim>::ImplicitTheta(
+    ParticleGridTransfer<dim>        &transfer,
+    GrainContact<dim>                *contact,
+    Walls<dim>                       &walls,
+    PrescribedMotion<dim>            &prescribed_motion,
+    const Tensor<1, dim>             &gravity,
+    const unsigned int                n_node_colours,
+    const parameters::ImplicitSolver &parameters,
+    const MPI_Comm                    communicator,
+    TimerOutput                      &timer)
+    : transfer(transfer)
+    , contact(contact)
+    , walls(walls)
+    , prescribed_motion(prescribed_motion)
+    , gravity(gravity)
+    , n_node_colours(n_node_colours)
+    , parameters(parameters)
+    , solver(parameters, communicator)
+    , timer(timer)
+  {}
+
+
+  template <int dim>
+  StepReport
+  ImplicitTheta<dim>::step(const double time,
+                           const double dt_requested,
+                           Grains      &grains)
+  {
+    const double         theta = parameters.theta;
+    double               dt    = dt_requested;
+    solvers::SolveReport totals;
+    std::vector<double>  x;
+    unsigned int         halvings = 0;
+    for (;; ++halvings, dt /= 2)
+      {
+        TimerOutput::Scope t(timer, "implicit solve");
+        walls.set_time(time + theta * dt);
+        prescribed_motion.set_time(time + theta * dt);
+        ThetaResidual<dim> residual(transfer,
+                                    contact,
+                                    walls,
+                                    prescribed_motion,
+                                    gravity,
+                                    n_node_colours,
+                                    grains,
+                                    dt,
+                                    theta);
+        x = residual.initial_guess();
+        const solvers::SolveReport attempt =
+          solver.solve(residual,
+                       x,
+                       parameters.characteristic_velocity *
+                         residual.total_mass());
+        totals.newton_iterations += attempt.newton_iterations;
+        totals.linear_iterations += attempt.linear_iterations;
+        totals.residual_evaluations += attempt.residual_evaluations;
+        totals.relative_residual = attempt.relative_residual;
+        if (attempt.converged)
+          {
+            totals.converged = true;
+            break;
+          }
+        if (halvings == parameters.max_halvings)
+          {
+            std::ostringstream message;
+            message << "The implicit step from t = " << time
+                    << " s did not converge with dt = " << dt << " s after "
+                    << halvings
+                    << " halvings ('Implicit solver/Maximum halvings'): "
+                    << attempt.failure
+                    << ". Raise 'Implicit solver/Maximum Newton iterations' "
+                       "or 'Maximum linear iterations', or lower 'Maximum "
+                       "time step factor'.";
+            AssertThrow(false, ExcMessage(message.str()));
+          }
+      }
+
+    TimerOutput::Scope t(timer, "implicit commit");
+    ThetaResidual<dim> residual(transfer,
+                                contact,
+                                walls,
+                                prescribed_motion,
+                                gravity,
+                                n_node_colours,
+                                grains,
+                                dt,
+                                theta);
+    StepReport         report = residual.commit(x);
+    const typename ParticleGridTransfer<dim>::TransferEnergy energy =
+      transfer.grid_to_particles(dt, theta, grains);
+    // Eq. (85): the theta - 1/2 term, kinetic and strain parts.
+    report.theta_dissipation =
+      (theta - 0.5) * (energy.grid_velocity_change + report.theta_dissipation);
+    report.lumped_mass_dissipation = energy.lumped_mass_decrement;
+    report.solver                  = totals;
+    report.halvings                = halvings;
+    return report;
+  }
+
+
+  template class ImplicitTheta<2>;
+  template class ImplicitTheta<3>;
+} // namespace gmpm

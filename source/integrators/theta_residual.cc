@@ -1,0 +1,213 @@
+#include <gmpm/integrators/theta_residual.h>
+
+#include <deal.II/base/mpi.h>
+
+namespace gmpm
+{
+  template <int dim>
+  ThetaResidual<dim>::ThetaResidual(
+    ParticleGridTransfer<dim>   &transfer,
+    GrainContact<dim>           *contact,
+    const Walls<dim>            &walls,
+    const PrescribedMotion<dim> &prescribed_motion,
+    const Tensor<1, dim>        &gravity,
+    const unsigned int           n_node_colours,
+    Grains                      &grains,
+    const double                 dt,
+    const double                 theta)
+    : transfer(transfer)
+    , contact(contact)
+    , walls(walls)
+    , prescribed_motion(prescribed_motion)
+    , gravity(gravity)
+    , n_node_colours(n_node_colours)
+    , grains(grains)
+    , dt(dt)
+    , theta(theta)
+  {
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      if (!prescribed_motion.is_driven(g))
+        {
+          const auto &m = grains[g]->mass();
+          for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
+            if (m.local_element(i) > 0)
+              unknowns.push_back({g, i});
+        }
+  }
+
+
+  template <int dim>
+  unsigned int
+  ThetaResidual<dim>::n_local_unknowns() const
+  {
+    return unknowns.size();
+  }
+
+
+  template <int dim>
+  void
+  ThetaResidual<dim>::set_trial_velocity(const double *x)
+  {
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        auto &v = grains[g]->new_velocity();
+        v       = 0;
+        if (prescribed_motion.is_driven(g))
+          {
+            const auto           &m = grains[g]->mass();
+            const Tensor<1, dim> &u = prescribed_motion.velocity(g);
+            for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
+              if (m.local_element(i) > 0)
+                v.local_element(i) = u[i % dim];
+          }
+      }
+    for (unsigned int j = 0; j < unknowns.size(); ++j)
+      grains[unknowns[j].grain]->new_velocity().local_element(unknowns[j].dof) =
+        x[j];
+    for (auto &grain : grains)
+      grain->distribute(grain->new_velocity());
+  }
+
+
+  template <int dim>
+  StepReport
+  ThetaResidual<dim>::corrected_momentum(
+    const typename GrainContact<dim>::Evaluation evaluation) const
+  {
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        GrainField<dim> &grain = *grains[g];
+        const auto      &m     = grain.mass();
+        const auto      &v0    = grain.velocity();
+        const auto      &f     = grain.force();
+        auto            &p     = grain.new_momentum();
+        // Eq. (41) with f = 0, to n + theta, in momentum form.
+        for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
+          p.local_element(i) =
+            m.local_element(i) * v0.local_element(i) +
+            theta * dt *
+              (f.local_element(i) + m.local_element(i) * gravity[i % dim]);
+        if (prescribed_motion.is_driven(g))
+          prescribed_motion.impose(g, grain, p);
+        p.update_ghost_values();
+      }
+    StepReport report;
+    if (contact)
+      report.grain_contact = contact->apply(grains, evaluation);
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      if (!prescribed_motion.is_driven(g))
+        report.walls += walls.apply(*grains[g], grains[g]->new_momentum());
+    return report;
+  }
+
+
+  template <int dim>
+  void
+  ThetaResidual<dim>::residual(const double *x, double *F, const Residual kind)
+  {
+    using Evaluation = typename GrainContact<dim>::Evaluation;
+    set_trial_velocity(x);
+    transfer.internal_force(
+      dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, false, grains);
+    corrected_momentum(kind == Residual::newton ? Evaluation::trial :
+                       kind == Residual::newton_and_freeze ?
+                                                  Evaluation::trial_and_freeze :
+                                                  Evaluation::frozen);
+    for (unsigned int j = 0; j < unknowns.size(); ++j)
+      {
+        GrainField<dim>   &grain = *grains[unknowns[j].grain];
+        const unsigned int i     = unknowns[j].dof;
+        F[j]                     = grain.mass().local_element(i) * x[j] -
+               grain.new_momentum().local_element(i);
+      }
+  }
+
+
+  template <int dim>
+  unsigned int
+  ThetaResidual<dim>::colour(const unsigned int j) const
+  {
+    return grains[unknowns[j].grain]->dof_colour(unknowns[j].dof);
+  }
+
+
+  template <int dim>
+  unsigned int
+  ThetaResidual<dim>::n_colours() const
+  {
+    // With the frozen centre-of-mass velocity (114) grains decouple, so
+    // every grain uses the same colours.
+    return n_node_colours * dim;
+  }
+
+
+  template <int dim>
+  double
+  ThetaResidual<dim>::fallback_diagonal(const unsigned int j) const
+  {
+    return grains[unknowns[j].grain]->mass().local_element(unknowns[j].dof);
+  }
+
+
+  template <int dim>
+  std::vector<double>
+  ThetaResidual<dim>::initial_guess() const
+  {
+    std::vector<double> x(unknowns.size());
+    for (unsigned int j = 0; j < unknowns.size(); ++j)
+      x[j] =
+        grains[unknowns[j].grain]->velocity().local_element(unknowns[j].dof);
+    return x;
+  }
+
+
+  template <int dim>
+  double
+  ThetaResidual<dim>::total_mass() const
+  {
+    double mass = 0;
+    for (const auto &grain : grains)
+      for (unsigned int i = 0; i < grain->mass().locally_owned_size(); i += dim)
+        mass += grain->mass().local_element(i);
+    return Utilities::MPI::sum(mass,
+                               grains.empty() ?
+                                 MPI_COMM_SELF :
+                                 grains[0]->mass().get_mpi_communicator());
+  }
+
+
+  template <int dim>
+  StepReport
+  ThetaResidual<dim>::commit(const std::vector<double> &x)
+  {
+    set_trial_velocity(x.data());
+    const double strain_work = transfer.internal_force(
+      dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, true, grains);
+    StepReport report =
+      corrected_momentum(GrainContact<dim>::Evaluation::final);
+    for (ContactLedger *ledger : {&report.grain_contact, &report.walls})
+      {
+        ledger->normal_work /= theta;
+        ledger->friction_work /= theta;
+        ledger->bond_work /= theta;
+      }
+    report.theta_dissipation = strain_work;
+    report.dt                = dt;
+
+    // v^1 from v^theta, Eq. (41).
+    for (auto &grain : grains)
+      {
+        auto       &v  = grain->new_velocity();
+        const auto &v0 = grain->velocity();
+        for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
+          v.local_element(i) =
+            (v.local_element(i) - (1 - theta) * v0.local_element(i)) / theta;
+        grain->distribute(v);
+      }
+    return report;
+  }
+
+
+  template class ThetaResidual<2>;
+  template class ThetaResidual<3>;
+} // namespace gmpm

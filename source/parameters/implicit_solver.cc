@@ -1,0 +1,145 @@
+#include <gmpm/parameters/implicit_solver.h>
+#include <gmpm/parameters/pattern_tools.h>
+
+namespace gmpm
+{
+  namespace parameters
+  {
+    void
+    ImplicitSolver::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Implicit solver");
+      {
+        prm.declare_entry("Theta",
+                          "0.5",
+                          Patterns::Double(),
+                          "theta of the implicit scheme, Eqs. (38)-(43) (-), "
+                          "1/2 <= theta <= 1: 1/2 is second order and "
+                          "conserves energy up to the lumped-mass decrement, "
+                          "1 is first order and dissipative, Eq. (85).");
+        prm.declare_entry("Tolerance",
+                          "1e-6",
+                          Patterns::Double(),
+                          "Newton converges when ||F||_2 / F_scale < tol, "
+                          "Eq. (96), with F the residual (105) times "
+                          "theta dt (a momentum) and F_scale = V_char "
+                          "sum_p m_p, Eq. (106) (-); > 0.");
+        prm.declare_entry("Characteristic velocity",
+                          "1",
+                          Patterns::Double(),
+                          "V_char in Eq. (106) and the velocity floor of the "
+                          "finite-difference step (102) (m/s); > 0.");
+        prm.declare_entry("Maximum Newton iterations",
+                          "20",
+                          Patterns::Integer(1),
+                          "Newton iterations before the time step is halved "
+                          "and the step retried (Section 8.2).");
+        prm.declare_entry("Maximum linear iterations",
+                          "5",
+                          Patterns::Integer(1),
+                          "Krylov vectors of GMRES per Newton iteration; an "
+                          "unconverged linear solve still gives the Newton "
+                          "update (Section 8.2).");
+        prm.declare_entry("Forcing term method",
+                          "constant",
+                          Patterns::Selection("constant|Eisenstat-Walker"),
+                          "constant: the linear solve stops at ||J dv + F|| "
+                          "<= gamma ||F||, Eqs. (103)-(104); "
+                          "Eisenstat-Walker: eta_k = 0.9 (||F_k|| / "
+                          "||F_k-1||)^2 clipped to [1e-6, 0.1], starting at "
+                          "gamma.");
+        prm.declare_entry("Forcing term",
+                          "1e-3",
+                          Patterns::Double(),
+                          "gamma in Eq. (103) (-), 0 < gamma < 1.");
+        prm.declare_entry("Perturbation",
+                          "1e-3",
+                          Patterns::Double(),
+                          "b in the finite-difference step of J r, Eqs. "
+                          "(101)-(102): eps r has the size b (mean |v| + "
+                          "V_char) (-), > 0.");
+        prm.declare_entry("Preconditioner",
+                          "none",
+                          Patterns::Selection("none|weighted Jacobi"),
+                          "Right preconditioner of GMRES, Eq. (107): none, "
+                          "or weighted Jacobi sweeps (112) on the simplified "
+                          "residual (114) with the diagonal found by probing "
+                          "(115).");
+        prm.declare_entry("Jacobi sweeps",
+                          "2",
+                          Patterns::Integer(1),
+                          "Weighted Jacobi sweeps per preconditioner "
+                          "application (Section 7.1).");
+        prm.declare_entry("Jacobi weight",
+                          "0.67",
+                          Patterns::Double(),
+                          "w in Eq. (112) (-), 0 < w <= 1.");
+        prm.declare_entry("Maximum time step factor",
+                          "2.5",
+                          Patterns::Double(),
+                          "k in dt <= k dt_exp, with dt_exp = alpha dx / s "
+                          "of Eq. (122) (-), > 0; the strain-increment "
+                          "limit (119) applies as well.");
+        prm.declare_entry("Maximum halvings",
+                          "5",
+                          Patterns::Integer(0),
+                          "Times dt may be halved within one step when "
+                          "Newton does not converge; the run stops with a "
+                          "message (output kept) after that.");
+      }
+      prm.leave_subsection();
+    }
+
+
+    void
+    ImplicitSolver::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Implicit solver");
+      {
+        const auto check = [&prm](const bool         condition,
+                                  const std::string &entry,
+                                  const std::string &requirement) {
+          require(condition,
+                  "Implicit solver/" + entry,
+                  prm.get(entry),
+                  requirement);
+        };
+        theta = prm.get_double("Theta");
+        check(theta >= 0.5 && theta <= 1,
+              "Theta",
+              "must satisfy 1/2 <= theta <= 1.");
+        tolerance = prm.get_double("Tolerance");
+        check(tolerance > 0, "Tolerance", "must be > 0.");
+        characteristic_velocity = prm.get_double("Characteristic velocity");
+        check(characteristic_velocity > 0,
+              "Characteristic velocity",
+              "must be > 0 m/s.");
+        max_newton_iterations = prm.get_integer("Maximum Newton iterations");
+        max_linear_iterations = prm.get_integer("Maximum linear iterations");
+        forcing_term_method   = prm.get("Forcing term method") == "constant" ?
+                                  ForcingTerm::constant :
+                                  ForcingTerm::eisenstat_walker;
+        forcing_term          = prm.get_double("Forcing term");
+        check(forcing_term > 0 && forcing_term < 1,
+              "Forcing term",
+              "must satisfy 0 < gamma < 1.");
+        perturbation = prm.get_double("Perturbation");
+        check(perturbation > 0, "Perturbation", "must be > 0.");
+        preconditioner = prm.get("Preconditioner") == "none" ?
+                           Preconditioner::none :
+                           Preconditioner::weighted_jacobi;
+        jacobi_sweeps  = prm.get_integer("Jacobi sweeps");
+        jacobi_weight  = prm.get_double("Jacobi weight");
+        check(jacobi_weight > 0 && jacobi_weight <= 1,
+              "Jacobi weight",
+              "must satisfy 0 < w <= 1.");
+        max_time_step_factor = prm.get_double("Maximum time step factor");
+        check(max_time_step_factor > 0,
+              "Maximum time step factor",
+              "must be > 0.");
+        max_halvings = prm.get_integer("Maximum halvings");
+      }
+      prm.leave_subsection();
+    }
+  } // namespace parameters
+} // namespace gmpm

@@ -1,0 +1,466 @@
+#include <gmpm/solvers/newton_krylov.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <Epetra_Map.h>
+#include <Epetra_MpiComm.h>
+#include <Epetra_Operator.h>
+#include <Epetra_Vector.h>
+#include <NOX.H>
+#include <NOX_Epetra_Group.H>
+#include <NOX_Epetra_Interface_Jacobian.H>
+#include <NOX_Epetra_Interface_Preconditioner.H>
+#include <NOX_Epetra_Interface_Required.H>
+#include <NOX_Epetra_LinearSystem_AztecOO.H>
+#include <NOX_Epetra_Vector.H>
+#include <NOX_StatusTest_Combo.H>
+#include <NOX_StatusTest_FiniteValue.H>
+#include <NOX_StatusTest_MaxIters.H>
+#include <NOX_StatusTest_NormF.H>
+#include <Teuchos_ParameterList.hpp>
+#include <Teuchos_RCP.hpp>
+#include <cmath>
+#include <exception>
+
+namespace gmpm
+{
+  namespace solvers
+  {
+    namespace
+    {
+      using Kind = NonlinearSystem::Residual;
+
+      std::vector<double>
+      to_std(const Epetra_MultiVector &v)
+      {
+        return std::vector<double>(v[0], v[0] + v.MyLength());
+      }
+
+
+      /** The system with a count of its residual evaluations. */
+      class CountedSystem : public NonlinearSystem
+      {
+      public:
+        explicit CountedSystem(NonlinearSystem &system)
+          : system(system)
+        {}
+
+        unsigned int
+        n_local_unknowns() const override
+        {
+          return system.n_local_unknowns();
+        }
+        void
+        residual(const double *x, double *F, const Kind kind) override
+        {
+          system.residual(x, F, kind);
+          ++evaluations;
+        }
+        unsigned int
+        colour(const unsigned int i) const override
+        {
+          return system.colour(i);
+        }
+        unsigned int
+        n_colours() const override
+        {
+          return system.n_colours();
+        }
+        double
+        fallback_diagonal(const unsigned int i) const override
+        {
+          return system.fallback_diagonal(i);
+        }
+
+        unsigned int evaluations = 0;
+
+      private:
+        NonlinearSystem &system;
+      };
+
+
+      /**
+       * The system seen by NOX. It remembers the last evaluation, so that
+       * the finite-difference base point of J r costs nothing extra.
+       */
+      class Residual : public NOX::Epetra::Interface::Required
+      {
+      public:
+        explicit Residual(NonlinearSystem &system)
+          : system(system)
+        {}
+
+        bool
+        computeF(const Epetra_Vector &x,
+                 Epetra_Vector       &F,
+                 const FillType) override
+        {
+          last_x = to_std(x);
+          last_F.resize(last_x.size());
+          evaluate(last_x, last_F, Kind::newton);
+          for (int i = 0; i < F.MyLength(); ++i)
+            F[i] = last_F[i];
+          return true;
+        }
+
+        /** F at @p x, from the last computeF() if it was at @p x. */
+        const std::vector<double> &
+        residual_at(const std::vector<double> &x)
+        {
+          if (x != last_x)
+            {
+              last_x = x;
+              last_F.resize(x.size());
+              evaluate(last_x, last_F, Kind::newton);
+            }
+          return last_F;
+        }
+
+        void
+        evaluate(const std::vector<double> &x,
+                 std::vector<double>       &F,
+                 const Kind                 kind)
+        {
+          system.residual(x.data(), F.data(), kind);
+        }
+
+        CountedSystem system;
+
+      private:
+        std::vector<double> last_x, last_F;
+      };
+
+
+      /** Common part of the two matrix-free operators on the unknown map. */
+      class MatrixFreeOperator : public Epetra_Operator
+      {
+      public:
+        MatrixFreeOperator(const Epetra_Map                 &map,
+                           Residual                         &residual,
+                           const parameters::ImplicitSolver &parameters,
+                           const MPI_Comm                    communicator)
+          : map(map)
+          , residual(residual)
+          , parameters(parameters)
+          , communicator(communicator)
+        {}
+
+        int
+        SetUseTranspose(bool use) override
+        {
+          return use ? -1 : 0;
+        }
+        double
+        NormInf() const override
+        {
+          return 0;
+        }
+        const char *
+        Label() const override
+        {
+          return "gmpm matrix-free operator";
+        }
+        bool
+        UseTranspose() const override
+        {
+          return false;
+        }
+        bool
+        HasNormInf() const override
+        {
+          return false;
+        }
+        const Epetra_Comm &
+        Comm() const override
+        {
+          return map.Comm();
+        }
+        const Epetra_Map &
+        OperatorDomainMap() const override
+        {
+          return map;
+        }
+        const Epetra_Map &
+        OperatorRangeMap() const override
+        {
+          return map;
+        }
+
+      protected:
+        /**
+         * (F(x + eps r) - F0) / eps, Eqs. (101) and (113), into @p Jr.
+         */
+        void
+        difference(const std::vector<double> &x,
+                   const std::vector<double> &F0,
+                   const std::vector<double> &r,
+                   std::vector<double>       &Jr,
+                   const Kind                 kind)
+        {
+          Jr.assign(r.size(), 0.);
+          const double eps =
+            finite_difference_step(x,
+                                   r,
+                                   parameters.perturbation,
+                                   parameters.characteristic_velocity,
+                                   communicator);
+          if (eps == 0)
+            return;
+          std::vector<double> shifted(x.size()), F(x.size());
+          for (unsigned int i = 0; i < x.size(); ++i)
+            shifted[i] = x[i] + eps * r[i];
+          residual.evaluate(shifted, F, kind);
+          for (unsigned int i = 0; i < x.size(); ++i)
+            Jr[i] = (F[i] - F0[i]) / eps;
+        }
+
+        const Epetra_Map                 &map;
+        Residual                         &residual;
+        const parameters::ImplicitSolver &parameters;
+        const MPI_Comm                    communicator;
+      };
+
+
+      /** J r by the finite difference (101) about the Newton iterate. */
+      class JacobianOperator : public MatrixFreeOperator,
+                               public NOX::Epetra::Interface::Jacobian
+      {
+      public:
+        using MatrixFreeOperator::MatrixFreeOperator;
+
+        bool
+        computeJacobian(const Epetra_Vector &x, Epetra_Operator &) override
+        {
+          base_x = to_std(x);
+          base_F = residual.residual_at(base_x);
+          return true;
+        }
+
+        int
+        Apply(const Epetra_MultiVector &X, Epetra_MultiVector &Y) const override
+        {
+          const std::vector<double> r = to_std(X);
+          std::vector<double>       Jr;
+          const_cast<JacobianOperator *>(this)->difference(
+            base_x, base_F, r, Jr, Kind::newton);
+          for (int i = 0; i < Y.MyLength(); ++i)
+            Y[0][i] = Jr[i];
+          return 0;
+        }
+
+        int
+        ApplyInverse(const Epetra_MultiVector &,
+                     Epetra_MultiVector &) const override
+        {
+          return -1;
+        }
+
+      private:
+        std::vector<double> base_x, base_F;
+      };
+
+
+      /**
+       * Weighted Jacobi, Eq. (112), on the simplified residual (114):
+       * y^s = y^s-1 + w D^-1 (V - M y^s-1) from y^0 = 0, with M y the
+       * finite difference (113) about the Newton iterate and D probed
+       * (115) in the first Newton iteration of the solve.
+       */
+      class JacobiPreconditioner : public MatrixFreeOperator,
+                                   public NOX::Epetra::Interface::Preconditioner
+      {
+      public:
+        using MatrixFreeOperator::MatrixFreeOperator;
+
+        bool
+        computePreconditioner(const Epetra_Vector &x,
+                              Epetra_Operator &,
+                              Teuchos::ParameterList *) override
+        {
+          base_x = to_std(x);
+          base_F.resize(base_x.size());
+          residual.evaluate(base_x, base_F, Kind::newton_and_freeze);
+          if (!probed)
+            {
+              diagonal = probe_diagonal(residual.system,
+                                        base_x,
+                                        base_F,
+                                        parameters.perturbation,
+                                        parameters.characteristic_velocity,
+                                        communicator);
+              probed   = true;
+            }
+          return true;
+        }
+
+        int
+        Apply(const Epetra_MultiVector &, Epetra_MultiVector &) const override
+        {
+          return -1;
+        }
+
+        int
+        ApplyInverse(const Epetra_MultiVector &X,
+                     Epetra_MultiVector       &Y) const override
+        {
+          const std::vector<double> V = to_std(X);
+          const double              w = parameters.jacobi_weight;
+          std::vector<double>       y(V.size()), My;
+          for (unsigned int i = 0; i < V.size(); ++i)
+            y[i] = w * V[i] / diagonal[i];
+          for (unsigned int s = 1; s < parameters.jacobi_sweeps; ++s)
+            {
+              const_cast<JacobiPreconditioner *>(this)->difference(
+                base_x, base_F, y, My, Kind::simplified);
+              for (unsigned int i = 0; i < V.size(); ++i)
+                y[i] += w * (V[i] - My[i]) / diagonal[i];
+            }
+          for (int i = 0; i < Y.MyLength(); ++i)
+            Y[0][i] = y[i];
+          return 0;
+        }
+
+      private:
+        std::vector<double> base_x, base_F, diagonal;
+        bool                probed = false;
+      };
+    } // namespace
+
+
+    NewtonKrylov::NewtonKrylov(const parameters::ImplicitSolver &parameters,
+                               const MPI_Comm                    communicator)
+      : parameters(parameters)
+      , communicator(communicator)
+    {}
+
+
+    SolveReport
+    NewtonKrylov::solve(NonlinearSystem     &system,
+                        std::vector<double> &x,
+                        const double         F_scale) const
+    {
+      SolveReport          report;
+      const Epetra_MpiComm comm(communicator);
+      const Epetra_Map     map(-1, int(system.n_local_unknowns()), 0, comm);
+      if (map.NumGlobalElements() == 0)
+        {
+          report.converged = true;
+          return report;
+        }
+      Epetra_Vector initial_guess(map);
+      for (int i = 0; i < map.NumMyElements(); ++i)
+        initial_guess[i] = x[i];
+      const NOX::Epetra::Vector clone(initial_guess, NOX::DeepCopy);
+
+      auto params = Teuchos::rcp(new Teuchos::ParameterList);
+      params->set("Nonlinear Solver", "Line Search Based");
+      Teuchos::ParameterList &printing = params->sublist("Printing");
+      printing.set("MyPID",
+                   int(dealii::Utilities::MPI::this_mpi_process(communicator)));
+      printing.set("Output Information", int(NOX::Utils::Error));
+      params->sublist("Line Search").set("Method", "Full Step");
+      Teuchos::ParameterList &direction = params->sublist("Direction");
+      direction.set("Method", "Newton");
+      Teuchos::ParameterList &newton = direction.sublist("Newton");
+      if (parameters.forcing_term_method ==
+          parameters::ForcingTerm::eisenstat_walker)
+        {
+          newton.set("Forcing Term Method", "Type 2");
+          newton.set("Forcing Term Initial Tolerance", parameters.forcing_term);
+          newton.set("Forcing Term Minimum Tolerance", 1e-6);
+          newton.set("Forcing Term Maximum Tolerance", 0.1);
+          newton.set("Forcing Term Alpha", 2.0);
+          newton.set("Forcing Term Gamma", 0.9);
+        }
+      else
+        newton.set("Forcing Term Method", "Constant");
+      newton.set("Rescue Bad Newton Solve", true);
+      Teuchos::ParameterList &linear = newton.sublist("Linear Solver");
+      linear.set("Aztec Solver", "GMRES");
+      linear.set("Max Iterations", int(parameters.max_linear_iterations));
+      linear.set("Size of Krylov Subspace",
+                 int(parameters.max_linear_iterations));
+      linear.set("Tolerance", parameters.forcing_term); // Eq. (103)
+      linear.set("Convergence Test", "r0");
+      linear.set("Output Frequency", 0);
+      linear.set("Output Solver Details", true);
+      linear.set("Throw Error on Prec Failure", true);
+
+      auto residual = Teuchos::rcp(new Residual(system));
+      auto jacobian = Teuchos::rcp(
+        new JacobianOperator(map, *residual, parameters, communicator));
+      Teuchos::RCP<NOX::Epetra::LinearSystemAztecOO> linear_system;
+      if (parameters.preconditioner ==
+          parameters::Preconditioner::weighted_jacobi)
+        {
+          linear.set("Preconditioner", "User Defined");
+          linear.set("Preconditioner Reuse Policy", "Rebuild");
+          auto jacobi = Teuchos::rcp(
+            new JacobiPreconditioner(map, *residual, parameters, communicator));
+          linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
+            printing, linear, jacobian, jacobian, jacobi, jacobi, clone));
+        }
+      else
+        {
+          linear.set("Preconditioner", "None");
+          const Teuchos::RCP<NOX::Epetra::Interface::Required> required =
+            residual;
+          const Teuchos::RCP<NOX::Epetra::Interface::Jacobian> interface =
+            jacobian;
+          const Teuchos::RCP<Epetra_Operator> op = jacobian;
+          linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
+            printing, linear, required, interface, op, clone));
+        }
+      auto group = Teuchos::rcp(
+        new NOX::Epetra::Group(printing, residual, clone, linear_system));
+      group->disableLinearResidualComputation(true);
+
+      auto tests =
+        Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+      tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
+      tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::NormF(
+        parameters.tolerance * F_scale, NOX::StatusTest::NormF::Unscaled)));
+      tests->addStatusTest(Teuchos::rcp(
+        new NOX::StatusTest::MaxIters(int(parameters.max_newton_iterations))));
+
+      auto solver = NOX::Solver::buildSolver(group, tests, params);
+      NOX::StatusTest::StatusType status = NOX::StatusTest::Failed;
+      try
+        {
+          status = solver->solve();
+        }
+      catch (const char *message)
+        {
+          report.failure = std::string("NOX: ") + message;
+        }
+      catch (const std::exception &e)
+        {
+          report.failure = std::string("NOX: ") + e.what();
+        }
+
+      report.newton_iterations = solver->getNumIterations();
+      report.linear_iterations =
+        linear.sublist("Output").get("Total Number of Linear Iterations", 0);
+      report.residual_evaluations          = residual->system.evaluations;
+      const NOX::Abstract::Group &solution = solver->getSolutionGroup();
+      report.relative_residual =
+        solution.isF() ? solution.getNormF() / F_scale : NAN;
+      report.converged = report.failure.empty() &&
+                         status == NOX::StatusTest::Converged &&
+                         std::isfinite(report.relative_residual);
+      if (!report.converged && report.failure.empty())
+        report.failure = "Newton did not reach ||F|| / F_scale < " +
+                         std::to_string(parameters.tolerance) + " in " +
+                         std::to_string(report.newton_iterations) +
+                         " iterations (||F|| / F_scale = " +
+                         std::to_string(report.relative_residual) + ")";
+      const Epetra_Vector &solution_x =
+        dynamic_cast<const NOX::Epetra::Vector &>(solution.getX())
+          .getEpetraVector();
+      for (int i = 0; i < map.NumMyElements(); ++i)
+        x[i] = solution_x[i];
+      return report;
+    }
+  } // namespace solvers
+} // namespace gmpm

@@ -1,0 +1,70 @@
+#include <gmpm/solvers/nonlinear_system.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+
+namespace gmpm
+{
+  namespace solvers
+  {
+    double
+    finite_difference_step(const std::vector<double> &x,
+                           const std::vector<double> &r,
+                           const double               b,
+                           const double               v_char,
+                           const MPI_Comm             communicator)
+    {
+      double local[3] = {0, 0, double(x.size())};
+      for (const double xi : x)
+        local[0] += std::abs(xi);
+      for (const double ri : r)
+        local[1] += ri * ri;
+      double global[3];
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 3),
+                                  communicator,
+                                  dealii::ArrayView<double>(global, 3));
+      if (global[1] == 0 || global[2] == 0)
+        return 0;
+      // Eq. (102), in the form whose step eps r is a velocity.
+      return b * (global[0] / global[2] + v_char) / std::sqrt(global[1]);
+    }
+
+
+    std::vector<double>
+    probe_diagonal(NonlinearSystem           &system,
+                   const std::vector<double> &x,
+                   const std::vector<double> &F0,
+                   const double               b,
+                   const double               v_char,
+                   const MPI_Comm             communicator)
+    {
+      const unsigned int  n = system.n_local_unknowns();
+      std::vector<double> F(n), probe(n), shifted(n);
+
+      std::vector<double> diagonal(n, 0.);
+      for (unsigned int c = 0; c < system.n_colours(); ++c)
+        {
+          for (unsigned int i = 0; i < n; ++i)
+            probe[i] = system.colour(i) == c ? 1. : 0.;
+          const double eps =
+            finite_difference_step(x, probe, b, v_char, communicator);
+          if (eps == 0)
+            continue;
+          for (unsigned int i = 0; i < n; ++i)
+            shifted[i] = x[i] + eps * probe[i];
+          system.residual(shifted.data(),
+                          F.data(),
+                          NonlinearSystem::Residual::simplified);
+          // Eq. (115): D_a = M e_a, all unit vectors of colour c at once.
+          for (unsigned int i = 0; i < n; ++i)
+            if (probe[i] != 0)
+              diagonal[i] = (F[i] - F0[i]) / eps;
+        }
+      for (unsigned int i = 0; i < n; ++i)
+        if (!(diagonal[i] > 0) || !std::isfinite(diagonal[i]))
+          diagonal[i] = system.fallback_diagonal(i);
+      return diagonal;
+    }
+  } // namespace solvers
+} // namespace gmpm
