@@ -27,8 +27,13 @@ namespace gmpm
 
   template <int dim>
   ContactLedger
-  GrainContact<dim>::apply(Grains &grains, const Evaluation evaluation)
+  GrainContact<dim>::apply(Grains            &grains,
+                           const Evaluation   evaluation,
+                           ContactDecisions *decisions)
   {
+    const auto decide = [decisions](const bool computed) {
+      return decisions ? (*decisions)(computed) : computed;
+    };
     // Nodes where two or more grains have mass, as (node, grain, dof).
     auto for_each_grain_node = [&](const auto &action) {
       for (unsigned int g = 0; g < grains.size(); ++g)
@@ -157,7 +162,7 @@ namespace gmpm
             const Tensor<1, dim> n_g = against / length;
             const Tensor<1, dim> q   = l.p - l.m * v_cm; // m_g (v~_g - v~)
             const double         q_n = n_g * q;
-            if (bonded_to_node(grains, begin, end, k, n_g))
+            if (decide(bonded_to_node(grains, begin, end, k, n_g)))
               {
                 // A bond prevents all relative motion.
                 corrected = true;
@@ -165,7 +170,7 @@ namespace gmpm
                 sum_bond += l.dp_bond;
                 continue;
               }
-            if (q_n <= 0) // Eq. (49): not approaching
+            if (!decide(q_n > 0)) // Eq. (49)
               continue;
             corrected   = true;
             l.dp_normal = -V_f * q_n * n_g; // Eq. (51)
@@ -179,10 +184,13 @@ namespace gmpm
                                  [grain_material[entries[begin + other].grain]];
             const Tensor<1, dim> q_t     = q - q_n * n_g;
             const double         q_t_abs = q_t.norm();
-            if (mu > 0 && q_t_abs > 0)
-              // Eqs. (52)-(54): mu' = min(mu, |slip| / normal approach).
-              l.dp_friction =
-                -std::min(mu * V_f * q_n, q_t_abs) / q_t_abs * q_t;
+            if (mu > 0) // Eqs. (52)-(54): mu' = min(mu, slip / approach)
+              {
+                if (!decide(mu * V_f * q_n < q_t_abs))
+                  l.dp_friction = -q_t;
+                else if (q_t_abs > 0)
+                  l.dp_friction = -(mu * V_f * q_n) / q_t_abs * q_t;
+              }
             sum_normal += l.dp_normal;
             sum_friction += l.dp_friction;
           }

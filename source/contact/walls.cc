@@ -32,8 +32,12 @@ namespace gmpm
   template <int dim>
   ContactLedger
   Walls<dim>::apply(const GrainField<dim>                      &grain,
-                    LinearAlgebra::distributed::Vector<double> &momentum) const
+                    LinearAlgebra::distributed::Vector<double> &momentum,
+                    ContactDecisions *decisions) const
   {
+    const auto decide = [decisions](const bool computed) {
+      return decisions ? (*decisions)(computed) : computed;
+    };
     ContactLedger ledger;
     const auto   &mass = grain.mass();
     for (const auto &wall : grain.wall_dofs())
@@ -51,7 +55,7 @@ namespace gmpm
           p[d] = momentum.local_element(first + d);
         const Tensor<1, dim> q   = p - m * velocity[wall.side]; // m (v_g - v_w)
         const double         q_n = n * q;
-        if (q_n <= 0) // Eq. (49): not approaching
+        if (!decide(q_n > 0)) // Eq. (49)
           continue;
         const double friction = boundary.wall_friction;
 
@@ -59,8 +63,13 @@ namespace gmpm
         Tensor<1, dim>       dp_friction;
         const Tensor<1, dim> q_t     = q - q_n * n;
         const double         q_t_abs = q_t.norm();
-        if (friction > 0 && q_t_abs > 0) // Eqs. (52)-(54)
-          dp_friction = -std::min(friction * q_n, q_t_abs) / q_t_abs * q_t;
+        if (friction > 0) // Eqs. (52)-(54): mu' = min(mu, slip / approach)
+          {
+            if (!decide(friction * q_n < q_t_abs))
+              dp_friction = -q_t;
+            else if (q_t_abs > 0)
+              dp_friction = -(friction * q_n) / q_t_abs * q_t;
+          }
         const Tensor<1, dim> p_new = p + dp_normal + dp_friction;
         for (unsigned int d = 0; d < dim; ++d)
           momentum.local_element(first + d) = p_new[d];

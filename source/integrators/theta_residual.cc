@@ -72,7 +72,8 @@ namespace gmpm
   template <int dim>
   StepReport
   ThetaResidual<dim>::corrected_momentum(
-    const typename GrainContact<dim>::Evaluation evaluation) const
+    const typename GrainContact<dim>::Evaluation evaluation,
+    ContactDecisions                            *decisions)
   {
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
@@ -93,10 +94,11 @@ namespace gmpm
       }
     StepReport report;
     if (contact)
-      report.grain_contact = contact->apply(grains, evaluation);
+      report.grain_contact = contact->apply(grains, evaluation, decisions);
     for (unsigned int g = 0; g < grains.size(); ++g)
       if (!prescribed_motion.is_driven(g))
-        report.walls += walls.apply(*grains[g], grains[g]->new_momentum());
+        report.walls +=
+          walls.apply(*grains[g], grains[g]->new_momentum(), decisions);
     return report;
   }
 
@@ -109,10 +111,15 @@ namespace gmpm
     set_trial_velocity(x);
     transfer.internal_force(
       dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, false, grains);
-    corrected_momentum(kind == Residual::newton ? Evaluation::trial :
-                       kind == Residual::newton_and_freeze ?
-                                                  Evaluation::trial_and_freeze :
-                                                  Evaluation::frozen);
+    const bool perturbed =
+      kind == Residual::linearized || kind == Residual::simplified;
+    decisions.start(perturbed ? ContactDecisions::Mode::replay :
+                                ContactDecisions::Mode::record);
+    corrected_momentum(kind == Residual::newton_and_freeze ?
+                         Evaluation::trial_and_freeze :
+                       kind == Residual::simplified ? Evaluation::frozen :
+                                                      Evaluation::trial,
+                       &decisions);
     for (unsigned int j = 0; j < unknowns.size(); ++j)
       {
         GrainField<dim>   &grain = *grains[unknowns[j].grain];
@@ -184,7 +191,7 @@ namespace gmpm
     const double strain_work = transfer.internal_force(
       dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, true, grains);
     StepReport report =
-      corrected_momentum(GrainContact<dim>::Evaluation::final);
+      corrected_momentum(GrainContact<dim>::Evaluation::final, nullptr);
     for (ContactLedger *ledger : {&report.grain_contact, &report.walls})
       {
         ledger->normal_work /= theta;

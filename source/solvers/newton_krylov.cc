@@ -243,7 +243,7 @@ namespace gmpm
           const std::vector<double> r = to_std(X);
           std::vector<double>       Jr;
           const_cast<JacobianOperator *>(this)->difference(
-            base_x, base_F, r, Jr, Kind::newton);
+            base_x, base_F, r, Jr, Kind::linearized);
           for (int i = 0; i < Y.MyLength(); ++i)
             Y[0][i] = Jr[i];
           return 0;

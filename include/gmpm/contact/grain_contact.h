@@ -1,6 +1,7 @@
 #ifndef gmpm_contact_grain_contact_h
 #define gmpm_contact_grain_contact_h
 
+#include <gmpm/contact/contact_decisions.h>
 #include <gmpm/contact/contact_ledger.h>
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/fields/grain_field.h>
@@ -84,9 +85,13 @@ namespace gmpm
      * (whose ghosts must be up to date, as must those of mass(),
      * mass_gradient() and point_volume()): phi = 1 for the explicit step,
      * phi = theta when new_momentum() holds the trial momentum at n + theta.
+     * With @p decisions the bond, approach and slip decisions are recorded
+     * or replayed.
      */
     ContactLedger
-    apply(Grains &grains, const Evaluation evaluation = Evaluation::final);
+    apply(Grains            &grains,
+          const Evaluation   evaluation = Evaluation::final,
+          ContactDecisions *decisions  = nullptr);
 
     /** Pairs of grains bonded now (the same on every rank). */
     unsigned int

@@ -1,6 +1,7 @@
 #ifndef gmpm_contact_walls_h
 #define gmpm_contact_walls_h
 
+#include <gmpm/contact/contact_decisions.h>
 #include <gmpm/contact/contact_ledger.h>
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/parameters/boundary.h>
@@ -41,13 +42,15 @@ namespace gmpm
     set_time(const double time);
 
     /**
-     * Apply Eqs. (49)-(54) with phi = 1 to the trial momentum @p momentum
-     * of @p grain (locally owned wall DoFs). The ledger counts the wall
-     * nodes corrected and the work of the friction.
+     * Apply Eqs. (49)-(54) to the trial momentum @p momentum of @p grain
+     * (locally owned wall DoFs). The ledger counts the wall nodes
+     * corrected and the work of the friction. With @p decisions the
+     * approach and slip decisions are recorded or replayed.
      */
     ContactLedger
     apply(const GrainField<dim>                      &grain,
-          LinearAlgebra::distributed::Vector<double> &momentum) const;
+          LinearAlgebra::distributed::Vector<double> &momentum,
+          ContactDecisions *decisions = nullptr) const;
 
   private:
     const parameters::Boundary<dim>                        &boundary;

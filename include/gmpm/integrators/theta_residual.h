@@ -26,7 +26,8 @@ namespace gmpm
    *          + contact and wall correction],
    * with f_gi the internal force from the trial stresses and volumes at
    * n + theta, Eqs. (38)-(41), and the correction of Eqs. (49)-(55) with
-   * phi = theta. F is a momentum, so ||F|| / (V_char sum_p m_p) of Eqs.
+   * phi = theta. F is piecewise smooth: perturbed evaluations keep the
+   * contact decisions of the last Newton iterate (ContactDecisions). F is a momentum, so ||F|| / (V_char sum_p m_p) of Eqs.
    * (96), (106) is dimensionless. It is mass weighted: nodes of tiny mass
    * at grain edges give tiny rows, not stiff ones.
    *
@@ -110,8 +111,8 @@ namespace gmpm
      * contact and wall corrections.
      */
     StepReport
-    corrected_momentum(
-      const typename GrainContact<dim>::Evaluation evaluation) const;
+    corrected_momentum(const typename GrainContact<dim>::Evaluation evaluation,
+                       ContactDecisions *decisions);
 
     ParticleGridTransfer<dim>   &transfer;
     GrainContact<dim>           *contact;
@@ -123,6 +124,8 @@ namespace gmpm
     const double                 dt;
     const double                 theta;
     std::vector<Unknown>         unknowns;
+    /** Recorded at newton evaluations, replayed at perturbed ones. */
+    ContactDecisions decisions;
   };
 } // namespace gmpm
 

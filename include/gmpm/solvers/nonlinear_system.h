@@ -22,11 +22,17 @@ namespace gmpm
         /** The Newton residual F, Eq. (105). */
         newton,
         /**
+         * F at a perturbation of the point of the last newton evaluation,
+         * on that point's branch of the piecewise smooth F (for J r).
+         */
+        linearized,
+        /**
          * F, and freeze the state that the simplified residual keeps
          * constant (the contact centre-of-mass velocity, Eq. (114)).
          */
         newton_and_freeze,
-        /** The simplified residual F~ of Eq. (114) (preconditioner). */
+        /** The simplified residual F~ of Eq. (114) at a perturbation of
+         *  the point of the last newton_and_freeze evaluation. */
         simplified
       };
 
