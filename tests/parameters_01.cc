@@ -120,4 +120,12 @@ main(int argc, char **argv)
       with("set Material = rock", "    set Material = sand", 2));
   run("grain without points",
       with("set Radius = 0.15", "    set Radius = 0.01"));
+  run("theta < 1/2",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
+           "Theta = 0.4"));
+  run("unknown preconditioner",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
+           "Preconditioner = multigrid"));
 }

@@ -27,8 +27,8 @@ namespace gmpm
 
   template <int dim>
   ContactLedger
-  GrainContact<dim>::apply(Grains            &grains,
-                           const Evaluation   evaluation,
+  GrainContact<dim>::apply(Grains           &grains,
+                           const Evaluation  evaluation,
                            ContactDecisions *decisions)
   {
     const auto decide = [decisions](const bool computed) {

@@ -33,7 +33,7 @@ namespace gmpm
   ContactLedger
   Walls<dim>::apply(const GrainField<dim>                      &grain,
                     LinearAlgebra::distributed::Vector<double> &momentum,
-                    ContactDecisions *decisions) const
+                    ContactDecisions                           *decisions) const
   {
     const auto decide = [decisions](const bool computed) {
       return decisions ? (*decisions)(computed) : computed;

@@ -89,8 +89,8 @@ namespace gmpm
      * or replayed.
      */
     ContactLedger
-    apply(Grains            &grains,
-          const Evaluation   evaluation = Evaluation::final,
+    apply(Grains           &grains,
+          const Evaluation  evaluation = Evaluation::final,
           ContactDecisions *decisions  = nullptr);
 
     /** Pairs of grains bonded now (the same on every rank). */

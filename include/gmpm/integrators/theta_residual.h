@@ -27,9 +27,10 @@ namespace gmpm
    * with f_gi the internal force from the trial stresses and volumes at
    * n + theta, Eqs. (38)-(41), and the correction of Eqs. (49)-(55) with
    * phi = theta. F is piecewise smooth: perturbed evaluations keep the
-   * contact decisions of the last Newton iterate (ContactDecisions). F is a momentum, so ||F|| / (V_char sum_p m_p) of Eqs.
-   * (96), (106) is dimensionless. It is mass weighted: nodes of tiny mass
-   * at grain edges give tiny rows, not stiff ones.
+   * contact decisions of the last Newton iterate (ContactDecisions). F is a
+   * momentum, so ||F|| / (V_char sum_p m_p) of Eqs. (96), (106) is
+   * dimensionless. It is mass weighted: nodes of tiny mass at grain edges give
+   * tiny rows, not stiff ones.
    *
    * Evaluating the residual changes only scratch fields of the grains
    * (new_velocity(), new_momentum(), force(), nodal stress), never the
@@ -112,7 +113,7 @@ namespace gmpm
      */
     StepReport
     corrected_momentum(const typename GrainContact<dim>::Evaluation evaluation,
-                       ContactDecisions *decisions);
+                       ContactDecisions                            *decisions);
 
     ParticleGridTransfer<dim>   &transfer;
     GrainContact<dim>           *contact;

@@ -1,0 +1,53 @@
+// With theta = 1 the implicit scheme is dissipative, Eq. (85): the total
+// energy of the elastic grain rebounding between frictionless walls
+// (Section 8.3, dt = 2.5 dt_exp) decreases in every step, E^n <= E^n-1,
+// through at least three wall impacts, and the theta term of the energy
+// ledger is positive.
+
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include "grain_states.h"
+#include "implicit_scenes.h"
+#include "tests.h"
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit    log(argc, argv);
+  constexpr int dim = 2;
+  write_implicit_rebounding_grain("implicit_energy_02.prm",
+                                  "implicit_energy_02",
+                                  "set End time = 2e-6",
+                                  "set Theta = 1");
+  gmpm::parameters::RunParameters<dim> prm;
+  prm.read("implicit_energy_02.prm");
+  gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
+  simulator.initialize();
+  double       previous   = simulator.energy_balance().total();
+  const double E0         = previous;
+  bool         decreasing = true;
+  while (simulator.advance())
+    {
+      const double E = simulator.energy_balance().total();
+      decreasing     = decreasing && E <= previous;
+      previous       = E;
+    }
+  simulator.finish();
+
+  const auto   rows     = read_statistics("implicit_energy_02/statistics");
+  unsigned int impacts  = 0;
+  bool         touching = false;
+  for (const auto &row : rows)
+    {
+      const bool now = row[11] > 0;
+      impacts += (now && !touching);
+      touching = now;
+    }
+  deallog << "wall impacts >= 3: " << check(impacts >= 3 || rows.empty())
+          << std::endl;
+  deallog << "E^n <= E^n-1 in every step: " << check(decreasing) << std::endl;
+  deallog << "energy lost: " << check(previous < E0) << std::endl;
+  deallog << "theta dissipation > 0: "
+          << check(rows.empty() || rows.back()[20] > 0) << std::endl;
+}

@@ -1,0 +1,126 @@
+#ifndef gmpm_tests_implicit_scenes_h
+#define gmpm_tests_implicit_scenes_h
+
+// Scenes for the tests of the implicit theta scheme.
+
+#include <string>
+
+#include "tests.h"
+
+/**
+ * Write the rebounding grain of Section 8.3 (as prm/rebounding_grain.prm:
+ * HMX disk of radius 4.5 dx at -100 m/s between rigid walls on 17 x 17
+ * cells) to @p name, with the implicit solver of Table III but the
+ * weighted Jacobi preconditioner, output to @p directory and the extra
+ * entries @p time_integration and @p implicit_solver in those
+ * subsections.
+ */
+inline void
+write_implicit_rebounding_grain(const std::string &name,
+                                const std::string &directory,
+                                const std::string &time_integration,
+                                const std::string &implicit_solver)
+{
+  write_file(name,
+             R"(
+subsection Geometry
+  set Upper corner = 1.38006e-4, 1.38006e-4
+  set Number of cells = 17, 17
+end
+subsection Materials
+  subsection Material 1
+    set Name = HMX
+    set Density = 1900
+    set Bulk modulus = 11.36e9
+    set Shear modulus = 7.48e9
+  end
+end
+subsection Grains
+  subsection Grain 1
+    set Center = 6.0885e-5, 6.9003e-5
+    set Radius = 3.6531e-5
+    set Material = HMX
+    set Velocity = -100, 0
+  end
+end
+subsection Time integration
+  set Integrator = implicit
+)" + time_integration +
+               R"(
+end
+subsection Implicit solver
+  set Characteristic velocity = 100
+  set Preconditioner = weighted Jacobi
+)" + implicit_solver +
+               R"(
+end
+subsection Output
+  set Directory = )" +
+               directory + R"(
+  set Progress interval = 0
+end
+)");
+}
+
+/**
+ * Write an elastic block (1 m x 1 m, E = 10 MPa, nu = 0.3, rho = 1000
+ * kg/m^3, 8 x 8 cells of 0.125 m, 4 points per cell) resting on the bottom
+ * wall of a 1.5 m x 1.25 m box, released at rest under gravity g = -0.1
+ * m/s^2, to @p name: it sags by about rho g H / E = 10 um and oscillates
+ * about that state. The points move by 1e-4 of a cell (the shape functions
+ * at the start of a step stay accurate to that order) and the block never
+ * leaves the wall: a smooth, nearly linear problem for time-convergence
+ * studies. Newton is converged tightly (tol 1e-8 of V_char = 1e-3 m/s).
+ * @p time_integration and @p implicit_solver are extra entries.
+ */
+inline void
+write_settling_block(const std::string &name,
+                     const std::string &directory,
+                     const std::string &time_integration,
+                     const std::string &implicit_solver)
+{
+  write_file(name,
+             R"(
+subsection Geometry
+  set Upper corner = 1.5, 1.25
+  set Number of cells = 12, 10
+end
+subsection Materials
+  subsection Material 1
+    set Name = block
+    set Density = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.3
+  end
+end
+subsection Grains
+  set Points per cell = 2
+  subsection Grain 1
+    set Shape = box
+    set Lower corner = 0.25, 0
+    set Upper corner = 1.25, 1
+    set Material = block
+  end
+end
+subsection Time integration
+  set Gravity = 0, -0.1
+)" + time_integration +
+               R"(
+end
+subsection Implicit solver
+  set Characteristic velocity = 1e-3
+  set Tolerance = 1e-8
+  set Preconditioner = weighted Jacobi
+)" + implicit_solver +
+               R"(
+end
+subsection Output
+  set Directory = )" +
+               directory + R"(
+  set Progress interval = 0
+end
+)");
+}
+
+#endif

@@ -1,0 +1,245 @@
+// The residual of the implicit theta step (Section 6) on two elastic disks
+// that approach each other across one cell, under gravity, between walls:
+//
+// - it is free of side effects: evaluating F at x, then at other states of
+//   every kind, then at x again gives the same F bit for bit, and no
+//   material point changes;
+// - the weighted Jacobi diagonal found by probing with colour-grouped unit
+//   vectors, Eq. (115), takes 9 dim = 18 residual evaluations and equals
+//   the diagonal found with one unit vector per unknown; they differ only
+//   by the finite-difference truncation of the mildly nonlinear volume
+//   update (39), bounded here by 1e-6 of the largest entry.
+
+#include <gmpm/contact/grain_contact.h>
+#include <gmpm/contact/prescribed_motion.h>
+#include <gmpm/contact/walls.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/fields/grid_nodes.h>
+#include <gmpm/grid/background_grid.h>
+#include <gmpm/integrators/theta_residual.h>
+#include <gmpm/materials/material_model.h>
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/material_points.h>
+#include <gmpm/particles/point_properties.h>
+#include <gmpm/solvers/nonlinear_system.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <deal.II/fe/fe_nothing.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+
+#include "tests.h"
+
+using gmpm::solvers::NonlinearSystem;
+
+/** The same residual with one probing colour per unknown (serial). */
+class OneColourPerUnknown : public NonlinearSystem
+{
+public:
+  explicit OneColourPerUnknown(NonlinearSystem &system)
+    : system(system)
+  {}
+  unsigned int
+  n_local_unknowns() const override
+  {
+    return system.n_local_unknowns();
+  }
+  void
+  residual(const double *x, double *F, const Residual kind) override
+  {
+    ++evaluations;
+    system.residual(x, F, kind);
+  }
+  unsigned int
+  colour(const unsigned int i) const override
+  {
+    return i;
+  }
+  unsigned int
+  n_colours() const override
+  {
+    return system.n_local_unknowns();
+  }
+  double
+  fallback_diagonal(const unsigned int i) const override
+  {
+    return system.fallback_diagonal(i);
+  }
+  NonlinearSystem &system;
+  unsigned int     evaluations = 0;
+};
+
+
+/** Counts the evaluations of the residual it forwards to. */
+class Counted : public OneColourPerUnknown
+{
+public:
+  using OneColourPerUnknown::OneColourPerUnknown;
+  unsigned int
+  colour(const unsigned int i) const override
+  {
+    return system.colour(i);
+  }
+  unsigned int
+  n_colours() const override
+  {
+    return system.n_colours();
+  }
+};
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit    log(argc, argv);
+  constexpr int dim = 2;
+  write_file("theta_residual_01.prm", R"(
+subsection Geometry
+  set Upper corner = 1, 1
+  set Number of cells = 16, 16
+end
+subsection Materials
+  subsection Material 1
+    set Name = soft
+    set Density = 1000
+    set Bulk modulus = 1e6
+    set Shear modulus = 5e5
+  end
+end
+subsection Grains
+  set Number of grains = 2
+  subsection Grain 1
+    set Center = 0.29, 0.5
+    set Radius = 0.2
+    set Material = soft
+    set Velocity = 1, 0
+  end
+  subsection Grain 2
+    set Center = 0.71, 0.5
+    set Radius = 0.2
+    set Material = soft
+    set Velocity = -1, 0
+  end
+end
+subsection Time integration
+  set Gravity = 0, -10
+end
+subsection Contact
+  set Friction coefficient = 0.3
+end
+)");
+  gmpm::parameters::RunParameters<dim> prm;
+  prm.read("theta_residual_01.prm");
+
+  gmpm::BackgroundGrid<dim> grid(prm.geometry,
+                                 MPI_COMM_WORLD,
+                                 prm.boundary.periodic_directions());
+  gmpm::GridNodes<dim>      grid_nodes(grid);
+  hp::FECollection<dim>     fe;
+  fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
+  fe.push_back(FE_Nothing<dim>(dim));
+  std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
+  for (const auto &m : prm.materials.materials)
+    materials.push_back(gmpm::create_material_model<dim>(m));
+  gmpm::MaterialPoints<dim> points(grid);
+  points.seed(prm.grains, prm.materials, prm.grain_material);
+  std::vector<std::unique_ptr<gmpm::GrainField<dim>>> grains;
+  for (unsigned int g = 0; g < 2; ++g)
+    grains.push_back(std::make_unique<gmpm::GrainField<dim>>(
+      grid, fe, grid_nodes, prm.boundary));
+  gmpm::ParticleGridTransfer<dim> transfer(grid,
+                                           points,
+                                           materials,
+                                           prm.grain_material);
+  gmpm::PrescribedMotion<dim>     prescribed(prm.grains);
+  gmpm::GrainContact<dim>         contact(grid_nodes,
+                                  prm.contact,
+                                  prm.grain_material,
+                                  prescribed);
+  gmpm::Walls<dim>                walls(prm.boundary);
+  transfer.locate(grains);
+  transfer.particles_to_grid(grains, true);
+
+  const double dt =
+    2.5 * 0.25 * grid.cell_size()[0] / materials[0]->wave_speed(); // 2.5 dt_exp
+  gmpm::ThetaResidual<dim> residual(transfer,
+                                    &contact,
+                                    walls,
+                                    prescribed,
+                                    prm.time.gravity,
+                                    grid.n_node_colours(),
+                                    grains,
+                                    dt,
+                                    0.5);
+  const unsigned int       n = residual.n_local_unknowns();
+  std::vector<double>      x = residual.initial_guess();
+  for (unsigned int j = 0; j < n; ++j)
+    x[j] += 0.1 * std::sin(1. + j);
+
+  // Side effects.
+  std::vector<double> before;
+  for (const auto &p : points.handler())
+    {
+      for (const double q : p.get_properties())
+        before.push_back(q);
+      for (unsigned int d = 0; d < dim; ++d)
+        before.push_back(p.get_location()[d]);
+    }
+  std::vector<double> F1(n), F2(n), scratch(n), shifted(x);
+  for (double &s : shifted)
+    s *= 1.01;
+  residual.residual(x.data(), F1.data(), NonlinearSystem::Residual::newton);
+  residual.residual(shifted.data(),
+                    scratch.data(),
+                    NonlinearSystem::Residual::newton_and_freeze);
+  residual.residual(x.data(),
+                    scratch.data(),
+                    NonlinearSystem::Residual::linearized);
+  residual.residual(x.data(),
+                    scratch.data(),
+                    NonlinearSystem::Residual::simplified);
+  residual.residual(x.data(), F2.data(), NonlinearSystem::Residual::newton);
+  std::vector<double> after;
+  for (const auto &p : points.handler())
+    {
+      for (const double q : p.get_properties())
+        after.push_back(q);
+      for (unsigned int d = 0; d < dim; ++d)
+        after.push_back(p.get_location()[d]);
+    }
+  double F_norm = 0;
+  for (const double f : F1)
+    F_norm += f * f;
+  deallog << "unknowns: " << n << std::endl;
+  deallog << "residual nonzero: " << check(F_norm > 0) << std::endl;
+  deallog << "same F bit for bit at the same x: " << check(F1 == F2)
+          << std::endl;
+  deallog << "material points unchanged: " << check(before == after)
+          << std::endl;
+
+  // Probing, Eq. (115).
+  const double        b = prm.implicit_solver.perturbation;
+  const double        v = prm.implicit_solver.characteristic_velocity;
+  std::vector<double> F0(n);
+  residual.residual(x.data(),
+                    F0.data(),
+                    NonlinearSystem::Residual::newton_and_freeze);
+  Counted                   counted(residual);
+  const std::vector<double> probed =
+    gmpm::solvers::probe_diagonal(counted, x, F0, b, v, MPI_COMM_WORLD);
+  OneColourPerUnknown       unit(residual);
+  const std::vector<double> reference =
+    gmpm::solvers::probe_diagonal(unit, x, F0, b, v, MPI_COMM_WORLD);
+  double largest = 0, difference = 0;
+  for (unsigned int j = 0; j < n; ++j)
+    {
+      largest    = std::max(largest, std::abs(reference[j]));
+      difference = std::max(difference, std::abs(probed[j] - reference[j]));
+    }
+  deallog << "probing evaluations: " << counted.evaluations << std::endl;
+  deallog << "unit-vector evaluations = unknowns: "
+          << check(unit.evaluations == n) << std::endl;
+  deallog << "max |D_probed - D_unit| / max |D_unit| < 1e-6: "
+          << check(difference < 1e-6 * largest) << std::endl;
+  std::cerr << "difference / largest = " << difference / largest << std::endl;
+}
