@@ -191,7 +191,7 @@ end
   residual.residual(x.data(), F1.data(), NonlinearSystem::Residual::newton);
   residual.residual(shifted.data(),
                     scratch.data(),
-                    NonlinearSystem::Residual::newton_and_freeze);
+                    NonlinearSystem::Residual::newton);
   residual.residual(x.data(),
                     scratch.data(),
                     NonlinearSystem::Residual::linearized);
@@ -221,9 +221,10 @@ end
   const double        b = prm.implicit_solver.perturbation;
   const double        v = prm.implicit_solver.characteristic_velocity;
   std::vector<double> F0(n);
+  residual.residual(x.data(), F0.data(), NonlinearSystem::Residual::newton);
   residual.residual(x.data(),
                     F0.data(),
-                    NonlinearSystem::Residual::newton_and_freeze);
+                    NonlinearSystem::Residual::simplified);
   Counted                   counted(residual);
   const std::vector<double> probed =
     gmpm::solvers::probe_diagonal(counted, x, F0, b, v, MPI_COMM_WORLD);

@@ -1,6 +1,7 @@
 #include <gmpm/integrators/implicit_theta.h>
 #include <gmpm/integrators/theta_residual.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace gmpm
@@ -54,11 +55,20 @@ namespace gmpm
                                     dt,
                                     theta);
         x = residual.initial_guess();
-        const solvers::SolveReport attempt =
-          solver.solve(residual,
-                       x,
-                       parameters.characteristic_velocity *
-                         residual.total_mass());
+        if (!jacobi_diagonal.valid || std::abs(dt / diagonal_dt - 1) > 0.1 ||
+            steps_since_probing >= parameters.jacobi_diagonal_interval ||
+            !residual.has_layout(diagonal_layout))
+          {
+            jacobi_diagonal.valid = false;
+            diagonal_dt           = dt;
+            diagonal_layout       = residual.unknown_layout();
+            steps_since_probing   = 0;
+          }
+        const solvers::SolveReport attempt = solver.solve(
+          residual,
+          x,
+          parameters.characteristic_velocity * residual.total_mass(),
+          jacobi_diagonal);
         totals.newton_iterations += attempt.newton_iterations;
         totals.linear_iterations += attempt.linear_iterations;
         totals.residual_evaluations += attempt.residual_evaluations;
@@ -83,6 +93,7 @@ namespace gmpm
           }
       }
 
+    ++steps_since_probing;
     TimerOutput::Scope t(timer, "implicit commit");
     ThetaResidual<dim> residual(transfer,
                                 contact,

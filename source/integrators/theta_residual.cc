@@ -115,8 +115,7 @@ namespace gmpm
       kind == Residual::linearized || kind == Residual::simplified;
     decisions.start(perturbed ? ContactDecisions::Mode::replay :
                                 ContactDecisions::Mode::record);
-    corrected_momentum(kind == Residual::newton_and_freeze ?
-                         Evaluation::trial_and_freeze :
+    corrected_momentum(kind == Residual::newton     ? Evaluation::trial_and_freeze :
                        kind == Residual::simplified ? Evaluation::frozen :
                                                       Evaluation::trial,
                        &decisions);
@@ -165,6 +164,32 @@ namespace gmpm
       x[j] =
         grains[unknowns[j].grain]->velocity().local_element(unknowns[j].dof);
     return x;
+  }
+
+
+  template <int dim>
+  std::vector<unsigned int>
+  ThetaResidual<dim>::unknown_layout() const
+  {
+    std::vector<unsigned int> layout;
+    layout.reserve(2 * unknowns.size());
+    for (const Unknown &u : unknowns)
+      {
+        layout.push_back(u.grain);
+        layout.push_back(u.dof);
+      }
+    return layout;
+  }
+
+
+  template <int dim>
+  bool
+  ThetaResidual<dim>::has_layout(const std::vector<unsigned int> &layout) const
+  {
+    const bool same = layout == unknown_layout();
+    return grains.empty() ||
+           Utilities::MPI::min(same ? 1u : 0u,
+                               grains[0]->mass().get_mpi_communicator()) == 1;
   }
 
 

@@ -14,9 +14,10 @@ namespace gmpm
                           "0.5",
                           Patterns::Double(),
                           "theta of the implicit scheme, Eqs. (38)-(43) (-), "
-                          "1/2 <= theta <= 1: 1/2 is second order and "
-                          "conserves energy up to the lumped-mass decrement, "
-                          "1 is first order and dissipative, Eq. (85).");
+                          "1/2 <= theta <= 1: 1/2 is centred (second order "
+                          "for the grid equations) and conserves energy up "
+                          "to the lumped-mass decrement, 1 is first order "
+                          "and dissipative, Eq. (85).");
         prm.declare_entry("Tolerance",
                           "1e-6",
                           Patterns::Double(),
@@ -59,12 +60,13 @@ namespace gmpm
                           "(101)-(102): eps r has the size b (mean |v| + "
                           "V_char) (-), > 0.");
         prm.declare_entry("Preconditioner",
-                          "none",
+                          "weighted Jacobi",
                           Patterns::Selection("none|weighted Jacobi"),
                           "Right preconditioner of GMRES, Eq. (107): none, "
                           "or weighted Jacobi sweeps (112) on the simplified "
                           "residual (114) with the diagonal found by probing "
-                          "(115).");
+                          "(115). Without it, GMRES barely reduces the "
+                          "rows of nodes with tiny mass at grain edges.");
         prm.declare_entry("Jacobi sweeps",
                           "2",
                           Patterns::Integer(1),
@@ -74,6 +76,17 @@ namespace gmpm
                           "0.67",
                           Patterns::Double(),
                           "w in Eq. (112) (-), 0 < w <= 1.");
+        prm.declare_entry("Jacobi diagonal interval",
+                          "1",
+                          Patterns::Integer(1),
+                          "Time steps between probings of the weighted "
+                          "Jacobi diagonal (115), 18 residual evaluations "
+                          "in 2D; in between the last diagonal is reused "
+                          "while the unknowns stay the same and dt within "
+                          "10 %. 1 "
+                          "probes in every step; reuse saves residual "
+                          "evaluations where contacts change slowly, but a "
+                          "stale diagonal slows GMRES at impacts.");
         prm.declare_entry("Maximum time step factor",
                           "2.5",
                           Patterns::Double(),
@@ -133,6 +146,7 @@ namespace gmpm
         check(jacobi_weight > 0 && jacobi_weight <= 1,
               "Jacobi weight",
               "must satisfy 0 < w <= 1.");
+        jacobi_diagonal_interval = prm.get_integer("Jacobi diagonal interval");
         max_time_step_factor = prm.get_double("Maximum time step factor");
         check(max_time_step_factor > 0,
               "Maximum time step factor",

@@ -265,13 +265,21 @@ namespace gmpm
        * Weighted Jacobi, Eq. (112), on the simplified residual (114):
        * y^s = y^s-1 + w D^-1 (V - M y^s-1) from y^0 = 0, with M y the
        * finite difference (113) about the Newton iterate and D probed
-       * (115) in the first Newton iteration of the solve.
+       * (115) in the first Newton iteration of the solve, unless the
+       * caller's diagonal is still valid.
        */
       class JacobiPreconditioner : public MatrixFreeOperator,
                                    public NOX::Epetra::Interface::Preconditioner
       {
       public:
-        using MatrixFreeOperator::MatrixFreeOperator;
+        JacobiPreconditioner(const Epetra_Map                 &map,
+                             Residual                         &residual,
+                             const parameters::ImplicitSolver &parameters,
+                             const MPI_Comm                    communicator,
+                             JacobiDiagonal                   &diagonal)
+          : MatrixFreeOperator(map, residual, parameters, communicator)
+          , diagonal(diagonal)
+        {}
 
         bool
         computePreconditioner(const Epetra_Vector &x,
@@ -279,17 +287,20 @@ namespace gmpm
                               Teuchos::ParameterList *) override
         {
           base_x = to_std(x);
+          // F at x (normally the cached evaluation at the iterate) fixes
+          // what F~ keeps; F~(x) is the base of Eq. (113).
+          residual.residual_at(base_x);
           base_F.resize(base_x.size());
-          residual.evaluate(base_x, base_F, Kind::newton_and_freeze);
-          if (!probed)
+          residual.evaluate(base_x, base_F, Kind::simplified);
+          if (!diagonal.valid)
             {
-              diagonal = probe_diagonal(residual.system,
-                                        base_x,
-                                        base_F,
-                                        parameters.perturbation,
-                                        parameters.characteristic_velocity,
-                                        communicator);
-              probed   = true;
+              diagonal.values = probe_diagonal(residual.system,
+                                               base_x,
+                                               base_F,
+                                               parameters.perturbation,
+                                               parameters.characteristic_velocity,
+                                               communicator);
+              diagonal.valid  = true;
             }
           return true;
         }
@@ -308,13 +319,13 @@ namespace gmpm
           const double              w = parameters.jacobi_weight;
           std::vector<double>       y(V.size()), My;
           for (unsigned int i = 0; i < V.size(); ++i)
-            y[i] = w * V[i] / diagonal[i];
+            y[i] = w * V[i] / diagonal.values[i];
           for (unsigned int s = 1; s < parameters.jacobi_sweeps; ++s)
             {
               const_cast<JacobiPreconditioner *>(this)->difference(
                 base_x, base_F, y, My, Kind::simplified);
               for (unsigned int i = 0; i < V.size(); ++i)
-                y[i] += w * (V[i] - My[i]) / diagonal[i];
+                y[i] += w * (V[i] - My[i]) / diagonal.values[i];
             }
           for (int i = 0; i < Y.MyLength(); ++i)
             Y[0][i] = y[i];
@@ -322,8 +333,8 @@ namespace gmpm
         }
 
       private:
-        std::vector<double> base_x, base_F, diagonal;
-        bool                probed = false;
+        std::vector<double> base_x, base_F;
+        JacobiDiagonal     &diagonal;
       };
     } // namespace
 
@@ -338,7 +349,8 @@ namespace gmpm
     SolveReport
     NewtonKrylov::solve(NonlinearSystem     &system,
                         std::vector<double> &x,
-                        const double         F_scale) const
+                        const double         F_scale,
+                        JacobiDiagonal      &diagonal) const
     {
       SolveReport          report;
       const Epetra_MpiComm comm(communicator);
@@ -397,7 +409,8 @@ namespace gmpm
           linear.set("Preconditioner", "User Defined");
           linear.set("Preconditioner Reuse Policy", "Rebuild");
           auto jacobi = Teuchos::rcp(
-            new JacobiPreconditioner(map, *residual, parameters, communicator));
+            new JacobiPreconditioner(
+              map, *residual, parameters, communicator, diagonal));
           linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
             printing, linear, jacobian, jacobian, jacobi, jacobi, clone));
         }

@@ -177,19 +177,6 @@ namespace gmpm
 
 
   template <int dim>
-  SymmetricTensor<2, dim>
-  ParticleGridTransfer<dim>::strain_rate(const PointCache &c,
-                                         const double     *v) const
-  {
-    Tensor<2, dim> grad_v;
-    for (unsigned int k = 0; k < n_nodes; ++k)
-      for (unsigned int d = 0; d < dim; ++d)
-        grad_v[d] += v[c.dofs[k * dim + d]] * c.shape_grad[k];
-    return symmetrize(grad_v);
-  }
-
-
-  template <int dim>
   double
   ParticleGridTransfer<dim>::internal_force(const double       dt,
                                             const double       theta,
@@ -201,8 +188,10 @@ namespace gmpm
     std::vector<const double *>            velocity(grains.size());
     std::vector<double *>                  force(grains.size());
     std::vector<std::array<double *, dim>> stress(grains.size());
+    std::vector<const MaterialModel<dim> *> material(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
+        material[g]        = materials[grain_material[g]].get();
         velocity[g]        = field == GridVelocity::current ?
                                grains[g]->velocity().begin() :
                                grains[g]->new_velocity().begin();
@@ -214,6 +203,8 @@ namespace gmpm
               grains[g]->stress_row(d) = 0;
               stress[g][d]             = grains[g]->stress_row(d).begin();
             }
+        else
+          stress[g][0] = nullptr;
       }
 
     double strain_work = 0;
@@ -226,8 +217,7 @@ namespace gmpm
         const double                  V1     = V0 * (1. + trace(de)); // (39)
         const SymmetricTensor<2, dim> sigma0 = PP::get_tensor(q, PP::stress);
         const SymmetricTensor<2, dim> sigma1 =
-          materials[grain_material[c.grain]]->updated_stress(sigma0,
-                                                             de); // (40)
+          material[c.grain]->updated_stress(sigma0, de); // (40)
         const bool   centred = theta < 1;
         const double V       = centred ? theta * V1 + (1 - theta) * V0 : V1;
         const SymmetricTensor<2, dim> sigma =
@@ -248,7 +238,7 @@ namespace gmpm
             for (unsigned int d = 0; d < dim; ++d)
               f[c.dofs[k * dim + d]] += f_k[d];
           }
-        if (grains[c.grain]->has_stress())
+        if (stress[c.grain][0])
           for (unsigned int k = 0; k < n_nodes; ++k)
             for (unsigned int d = 0; d < dim; ++d)
               for (unsigned int e = 0; e < dim; ++e)

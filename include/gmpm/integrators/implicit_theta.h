@@ -22,7 +22,9 @@ namespace gmpm
    * v^theta (42). If Newton fails, dt is halved and the step retried from
    * the same committed state (Section 8.2), up to 'Maximum halvings'
    * times; after that the step throws a message naming the time, dt and
-   * the failure.
+   * the failure. The probed Jacobi diagonal is reused for 'Jacobi
+   * diagonal interval' steps while the unknowns stay the same and dt
+   * within 10 %.
    */
   template <int dim>
   class ImplicitTheta : public TimeIntegrator<dim>
@@ -54,6 +56,11 @@ namespace gmpm
     const parameters::ImplicitSolver &parameters;
     const solvers::NewtonKrylov       solver;
     TimerOutput                      &timer;
+    /** The Jacobi diagonal, with the dt and unknowns it was probed for. */
+    solvers::JacobiDiagonal   jacobi_diagonal;
+    double                    diagonal_dt = 0;
+    std::vector<unsigned int> diagonal_layout;
+    unsigned int              steps_since_probing = 0;
   };
 } // namespace gmpm
 

@@ -77,6 +77,17 @@ namespace gmpm
     std::vector<double>
     initial_guess() const;
 
+    /**
+     * Whether the unknowns are those of @p layout (from unknown_layout()
+     * of an earlier residual) on every rank. Collective.
+     */
+    bool
+    has_layout(const std::vector<unsigned int> &layout) const;
+
+    /** The (grain, DoF) pairs of the unknowns, flattened. */
+    std::vector<unsigned int>
+    unknown_layout() const;
+
     /** sum_p m_p over all ranks (for F_scale, Eq. (106)). */
     double
     total_mass() const;

@@ -49,6 +49,8 @@ namespace gmpm
       unsigned int   jacobi_sweeps;
       /** w in Eq. (112). */
       double jacobi_weight;
+      /** Steps between probings of the Jacobi diagonal (115). */
+      unsigned int jacobi_diagonal_interval;
       /** k in dt <= k dt_exp (Tables III, V, VII). */
       double max_time_step_factor;
       /** Halvings of dt allowed in one step after Newton fails (8.2). */

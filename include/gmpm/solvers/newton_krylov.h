@@ -27,6 +27,18 @@ namespace gmpm
 
 
     /**
+     * The probed weighted Jacobi diagonal (115), kept by the caller between
+     * solves. valid must be the same on every rank; the solver probes when
+     * it is false and then sets it.
+     */
+    struct JacobiDiagonal
+    {
+      std::vector<double> values;
+      bool                valid = false;
+    };
+
+
+    /**
      * Jacobian-free Newton-Krylov (Section 5) with Trilinos NOX: Newton
      * with full steps; GMRES (AztecOO) on J dv = -F with J r from the
      * finite difference (101)-(102) and at most 'Maximum linear
@@ -42,12 +54,15 @@ namespace gmpm
 
       /**
        * Solve F(x) = 0 from the initial guess @p x (overwritten by the last
-       * iterate) until ||F||_2 < tol F_scale, Eq. (96). Collective.
+       * iterate) until ||F||_2 < tol F_scale, Eq. (96), preconditioned with
+       * @p diagonal (used with the weighted Jacobi preconditioner only).
+       * Collective.
        */
       SolveReport
       solve(NonlinearSystem     &system,
             std::vector<double> &x,
-            const double         F_scale) const;
+            const double         F_scale,
+            JacobiDiagonal      &diagonal) const;
 
     private:
       const parameters::ImplicitSolver &parameters;

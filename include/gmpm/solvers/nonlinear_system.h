@@ -19,20 +19,22 @@ namespace gmpm
       /** Which residual to evaluate. */
       enum class Residual
       {
-        /** The Newton residual F, Eq. (105). */
+        /**
+         * The Newton residual F, Eq. (105). It also records what the other
+         * kinds keep from this point: its branch of the piecewise smooth F
+         * (contact decisions) and the contact centre-of-mass velocities.
+         */
         newton,
         /**
          * F at a perturbation of the point of the last newton evaluation,
-         * on that point's branch of the piecewise smooth F (for J r).
+         * on that point's branch (for J r).
          */
         linearized,
         /**
-         * F, and freeze the state that the simplified residual keeps
-         * constant (the contact centre-of-mass velocity, Eq. (114)).
+         * The simplified residual F~ of Eq. (114), with the centre-of-mass
+         * velocities of the point of the last newton evaluation, on its
+         * branch (for the preconditioner).
          */
-        newton_and_freeze,
-        /** The simplified residual F~ of Eq. (114) at a perturbation of
-         *  the point of the last newton_and_freeze evaluation. */
         simplified
       };
 
@@ -84,8 +86,8 @@ namespace gmpm
     /**
      * Diagonal of the Jacobian of the simplified residual at @p x by
      * probing, Eq. (115): one residual evaluation per colour with the unit
-     * vectors of that colour summed. @p F0 is the residual at @p x,
-     * evaluated with Residual::newton_and_freeze. Entries that come out
+     * vectors of that colour summed. @p F0 is the simplified residual at
+     * @p x, after a newton evaluation at @p x. Entries that come out
      * non-positive or non-finite take fallback_diagonal(). Collective.
      */
     std::vector<double>

@@ -134,6 +134,19 @@ namespace gmpm
     const Q1Shape<dim>                                      shape;
     std::vector<PointCache>                                 cache;
   };
+
+
+  template <int dim>
+  inline SymmetricTensor<2, dim>
+  ParticleGridTransfer<dim>::strain_rate(const PointCache &c,
+                                         const double     *v) const
+  {
+    Tensor<2, dim> grad_v;
+    for (unsigned int k = 0; k < n_nodes; ++k)
+      for (unsigned int d = 0; d < dim; ++d)
+        grad_v[d] += v[c.dofs[k * dim + d]] * c.shape_grad[k];
+    return symmetrize(grad_v);
+  }
 } // namespace gmpm
 
 #endif
