@@ -222,9 +222,7 @@ end
   const double        v = prm.implicit_solver.characteristic_velocity;
   std::vector<double> F0(n);
   residual.residual(x.data(), F0.data(), NonlinearSystem::Residual::newton);
-  residual.residual(x.data(),
-                    F0.data(),
-                    NonlinearSystem::Residual::simplified);
+  residual.residual(x.data(), F0.data(), NonlinearSystem::Residual::simplified);
   Counted                   counted(residual);
   const std::vector<double> probed =
     gmpm::solvers::probe_diagonal(counted, x, F0, b, v, MPI_COMM_WORLD);

@@ -64,11 +64,12 @@ namespace gmpm
             diagonal_layout       = residual.unknown_layout();
             steps_since_probing   = 0;
           }
-        const solvers::SolveReport attempt = solver.solve(
-          residual,
-          x,
-          parameters.characteristic_velocity * residual.total_mass(),
-          jacobi_diagonal);
+        const solvers::SolveReport attempt =
+          solver.solve(residual,
+                       x,
+                       parameters.characteristic_velocity *
+                         residual.total_mass(),
+                       jacobi_diagonal);
         totals.newton_iterations += attempt.newton_iterations;
         totals.linear_iterations += attempt.linear_iterations;
         totals.residual_evaluations += attempt.residual_evaluations;

@@ -115,7 +115,7 @@ namespace gmpm
       kind == Residual::linearized || kind == Residual::simplified;
     decisions.start(perturbed ? ContactDecisions::Mode::replay :
                                 ContactDecisions::Mode::record);
-    corrected_momentum(kind == Residual::newton     ? Evaluation::trial_and_freeze :
+    corrected_momentum(kind == Residual::newton ? Evaluation::trial_and_freeze :
                        kind == Residual::simplified ? Evaluation::frozen :
                                                       Evaluation::trial,
                        &decisions);

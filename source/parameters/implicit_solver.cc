@@ -147,7 +147,7 @@ namespace gmpm
               "Jacobi weight",
               "must satisfy 0 < w <= 1.");
         jacobi_diagonal_interval = prm.get_integer("Jacobi diagonal interval");
-        max_time_step_factor = prm.get_double("Maximum time step factor");
+        max_time_step_factor     = prm.get_double("Maximum time step factor");
         check(max_time_step_factor > 0,
               "Maximum time step factor",
               "must be > 0.");

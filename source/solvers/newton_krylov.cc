@@ -294,13 +294,14 @@ namespace gmpm
           residual.evaluate(base_x, base_F, Kind::simplified);
           if (!diagonal.valid)
             {
-              diagonal.values = probe_diagonal(residual.system,
-                                               base_x,
-                                               base_F,
-                                               parameters.perturbation,
-                                               parameters.characteristic_velocity,
-                                               communicator);
-              diagonal.valid  = true;
+              diagonal.values =
+                probe_diagonal(residual.system,
+                               base_x,
+                               base_F,
+                               parameters.perturbation,
+                               parameters.characteristic_velocity,
+                               communicator);
+              diagonal.valid = true;
             }
           return true;
         }
@@ -408,9 +409,8 @@ namespace gmpm
         {
           linear.set("Preconditioner", "User Defined");
           linear.set("Preconditioner Reuse Policy", "Rebuild");
-          auto jacobi = Teuchos::rcp(
-            new JacobiPreconditioner(
-              map, *residual, parameters, communicator, diagonal));
+          auto jacobi   = Teuchos::rcp(new JacobiPreconditioner(
+            map, *residual, parameters, communicator, diagonal));
           linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
             printing, linear, jacobian, jacobian, jacobi, jacobi, clone));
         }

@@ -185,9 +185,9 @@ namespace gmpm
                                             Grains            &grains)
   {
     using PP = PointProperties<dim>;
-    std::vector<const double *>            velocity(grains.size());
-    std::vector<double *>                  force(grains.size());
-    std::vector<std::array<double *, dim>> stress(grains.size());
+    std::vector<const double *>             velocity(grains.size());
+    std::vector<double *>                   force(grains.size());
+    std::vector<std::array<double *, dim>>  stress(grains.size());
     std::vector<const MaterialModel<dim> *> material(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
