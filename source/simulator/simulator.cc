@@ -94,8 +94,9 @@ namespace gmpm
                          "friction_dissipation (J; J/m)"});
       columns.push_back(
         {"energy_balance",
-         "(E + dissipated_energy - E^0) / E^0, zero if Eq. (85) holds "
-         "exactly (-)"});
+         "(E + dissipated_energy - normal_contact_work - bond_work - E^0) "
+         "/ E^0: zero if Eq. (85) and the work of the normal and bond "
+         "corrections account for every change of E (-)"});
       columns.push_back(
         {"newton_iterations",
          "Newton iterations of the step leading to this row (all attempts)"});
@@ -252,8 +253,10 @@ namespace gmpm
     row.push_back(theta_dissipation);
     row.push_back(lumped_mass_dissipation);
     row.push_back(dissipated);
+    // sums[2], sums[4]: work of the normal and bond corrections so far.
     row.push_back(initial_energy > 0 ?
-                    (E + dissipated - initial_energy) / initial_energy :
+                    (E + dissipated - sums[2] - sums[4] - initial_energy) /
+                      initial_energy :
                     0.);
     row.push_back(report.solver.newton_iterations);
     row.push_back(report.solver.linear_iterations);
