@@ -1,0 +1,53 @@
+// Options of the implicit solver on the rebounding grain (Section 8.3,
+// dt = 2.5 dt_exp, through the first wall impact to t = 0.5 us): the
+// Eisenstat-Walker forcing term, a Jacobi diagonal reused over 5 steps,
+// one Jacobi sweep, and theta = 0.75. Each run completes with every step
+// converged (||F|| / F_scale < 1e-6), keeps E^n <= E^0 (1 + 1e-6), and its
+// energy ledger closes: |E + dissipated - E^0| / E^0 < 0.01 at the end.
+
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include "grain_states.h"
+#include "implicit_scenes.h"
+#include "tests.h"
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit                                             log(argc, argv);
+  const std::vector<std::pair<std::string, std::string>> options = {
+    {"Eisenstat-Walker", "set Forcing term method = Eisenstat-Walker"},
+    {"diagonal reused over 5 steps", "set Jacobi diagonal interval = 5"},
+    {"one Jacobi sweep", "set Jacobi sweeps = 1"},
+    {"theta = 0.75", "set Theta = 0.75"}};
+  unsigned int n = 0;
+  for (const auto &[title, entry] : options)
+    {
+      const std::string name = "implicit_options_01_" + std::to_string(n++);
+      write_implicit_rebounding_grain(name + ".prm",
+                                      name,
+                                      "set End time = 5e-7",
+                                      entry);
+      gmpm::parameters::RunParameters<2> prm;
+      prm.read(name + ".prm");
+      gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
+      simulator.initialize();
+      const double E0      = simulator.energy_balance().total();
+      bool         bounded = true;
+      while (simulator.advance())
+        bounded =
+          bounded && simulator.energy_balance().total() <= E0 * (1 + 1e-6);
+      const gmpm::RunSummary summary   = simulator.finish();
+      const auto             rows      = read_statistics(name + "/statistics");
+      bool                   converged = true;
+      for (unsigned int r = 1; r < rows.size(); ++r)
+        converged = converged && rows[r][27] < 1e-6;
+      const double balance = rows.empty() ? 0 : rows.back()[23];
+      deallog << title << ": end reached "
+              << check(std::abs(summary.end_time - 5e-7) < 1e-18)
+              << ", converged " << check(converged) << ", E bounded "
+              << check(bounded) << ", ledger closes "
+              << check(std::abs(balance) < 0.01) << std::endl;
+    }
+}
