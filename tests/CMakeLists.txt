@@ -16,3 +16,19 @@ foreach(_source ${_test_sources})
     add_dependencies(test_executables tests.${_name}.${_build})
   endif()
 endforeach()
+
+# deal.II's run_test.cmake deletes a test's guard file (interrupt_guard.cc)
+# on its first run after a build, which makes that run rebuild the test
+# executable. The serial and mpirun=2 variants of a test share the
+# executable, so they must not run at the same time.
+file(GLOB _test_inputs ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
+                       ${CMAKE_CURRENT_SOURCE_DIR}/*.prm)
+foreach(_input ${_test_inputs})
+  get_filename_component(_name ${_input} NAME_WE)
+  string(TOLOWER ${CMAKE_BUILD_TYPE} _build)
+  foreach(_variant tests/${_name}.${_build} tests/${_name}.mpirun=2.${_build})
+    if(TEST ${_variant})
+      set_tests_properties(${_variant} PROPERTIES RESOURCE_LOCK ${_name})
+    endif()
+  endforeach()
+endforeach()
