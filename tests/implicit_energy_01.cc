@@ -38,17 +38,9 @@ main(int argc, char **argv)
     }
   const gmpm::RunSummary summary = simulator.finish();
 
-  // Impacts: runs of steps with wall nodes corrected (column 12).
-  const auto   rows     = read_statistics("implicit_energy_01/statistics");
-  unsigned int impacts  = 0;
-  bool         touching = false;
-  for (const auto &row : rows)
-    {
-      const bool now = row[11] > 0;
-      impacts += (now && !touching);
-      touching = now;
-    }
-  const double balance = rows.empty() ? 0 : rows.back()[23];
+  const auto         rows    = read_statistics("implicit_energy_01/statistics");
+  const unsigned int impacts = wall_impacts(rows);
+  const double       balance = rows.empty() ? 0 : rows.back()[23];
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::cerr << "max E/E0 = " << max_ratio << ", impacts " << impacts
               << ", balance " << balance << std::endl;

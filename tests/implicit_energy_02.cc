@@ -35,15 +35,8 @@ main(int argc, char **argv)
     }
   simulator.finish();
 
-  const auto   rows     = read_statistics("implicit_energy_02/statistics");
-  unsigned int impacts  = 0;
-  bool         touching = false;
-  for (const auto &row : rows)
-    {
-      const bool now = row[11] > 0;
-      impacts += (now && !touching);
-      touching = now;
-    }
+  const auto         rows    = read_statistics("implicit_energy_02/statistics");
+  const unsigned int impacts = wall_impacts(rows);
   deallog << "wall impacts >= 3: " << check(impacts >= 3 || rows.empty())
           << std::endl;
   deallog << "E^n <= E^n-1 in every step: " << check(decreasing) << std::endl;

@@ -31,11 +31,11 @@ main(int argc, char **argv)
   const double dt_exp =
     0.25 * (1.38006e-4 / 17) / std::sqrt((11.36e9 + 4. / 3 * 7.48e9) / 1900);
   const auto   rows      = read_statistics("implicit_halving_01/statistics");
-  bool         converged = true, halved_shorter = true;
-  unsigned int halvings = 0;
+  const bool   converged = all_steps_converged(rows, 1e-6);
+  bool         halved_shorter = true;
+  unsigned int halvings       = 0;
   for (unsigned int r = 1; r < rows.size(); ++r)
     {
-      converged = converged && rows[r][27] < 1e-6;
       halvings += rows[r][28];
       if (rows[r][28] > 0)
         halved_shorter = halved_shorter &&

@@ -40,10 +40,8 @@ main(int argc, char **argv)
           bounded && simulator.energy_balance().total() <= E0 * (1 + 1e-6);
       const gmpm::RunSummary summary   = simulator.finish();
       const auto             rows      = read_statistics(name + "/statistics");
-      bool                   converged = true;
-      for (unsigned int r = 1; r < rows.size(); ++r)
-        converged = converged && rows[r][27] < 1e-6;
-      const double balance = rows.empty() ? 0 : rows.back()[23];
+      const bool             converged = all_steps_converged(rows, 1e-6);
+      const double           balance   = rows.empty() ? 0 : rows.back()[23];
       deallog << title << ": end reached "
               << check(std::abs(summary.end_time - 5e-7) < 1e-18)
               << ", converged " << check(converged) << ", E bounded "

@@ -4,6 +4,7 @@
 // Scenes for the tests of the implicit theta scheme.
 
 #include <string>
+#include <vector>
 
 #include "tests.h"
 
@@ -121,6 +122,39 @@ subsection Output
   set Progress interval = 0
 end
 )");
+}
+
+/**
+ * Wall impacts in statistics @p rows: runs of rows with wall nodes
+ * corrected (column 12, 1-based).
+ */
+inline unsigned int
+wall_impacts(const std::vector<std::vector<double>> &rows)
+{
+  unsigned int impacts  = 0;
+  bool         touching = false;
+  for (const auto &row : rows)
+    {
+      const bool now = row[11] > 0;
+      impacts += (now && !touching);
+      touching = now;
+    }
+  return impacts;
+}
+
+
+/**
+ * Whether every step of statistics @p rows ended with ||F|| / F_scale <
+ * @p tol (column 28, 1-based; the first row is the initial state).
+ */
+inline bool
+all_steps_converged(const std::vector<std::vector<double>> &rows,
+                    const double                            tol)
+{
+  for (unsigned int r = 1; r < rows.size(); ++r)
+    if (!(rows[r][27] < tol))
+      return false;
+  return true;
 }
 
 #endif

@@ -2,6 +2,7 @@
 #include <gmpm/integrators/theta_residual.h>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace gmpm
@@ -35,40 +36,41 @@ namespace gmpm
                            const double dt_requested,
                            Grains      &grains)
   {
-    const double         theta = parameters.theta;
-    double               dt    = dt_requested;
-    solvers::SolveReport totals;
-    std::vector<double>  x;
-    unsigned int         halvings = 0;
+    const double                        theta = parameters.theta;
+    double                              dt    = dt_requested;
+    solvers::SolveReport                totals;
+    std::vector<double>                 x;
+    unsigned int                        halvings = 0;
+    std::unique_ptr<ThetaResidual<dim>> residual;
     for (;; ++halvings, dt /= 2)
       {
         TimerOutput::Scope t(timer, "implicit solve");
         walls.set_time(time + theta * dt);
         prescribed_motion.set_time(time + theta * dt);
-        ThetaResidual<dim> residual(transfer,
-                                    contact,
-                                    walls,
-                                    prescribed_motion,
-                                    gravity,
-                                    n_node_colours,
-                                    grains,
-                                    dt,
-                                    theta);
-        x = residual.initial_guess();
+        residual = std::make_unique<ThetaResidual<dim>>(transfer,
+                                                        contact,
+                                                        walls,
+                                                        prescribed_motion,
+                                                        gravity,
+                                                        n_node_colours,
+                                                        grains,
+                                                        dt,
+                                                        theta);
+        x        = residual->initial_guess();
         if (!jacobi_diagonal.valid || std::abs(dt / diagonal_dt - 1) > 0.1 ||
             steps_since_probing >= parameters.jacobi_diagonal_interval ||
-            !residual.has_layout(diagonal_layout))
+            !residual->has_layout(diagonal_layout))
           {
             jacobi_diagonal.valid = false;
             diagonal_dt           = dt;
-            diagonal_layout       = residual.unknown_layout();
+            diagonal_layout       = residual->unknown_layout();
             steps_since_probing   = 0;
           }
         const solvers::SolveReport attempt =
-          solver.solve(residual,
+          solver.solve(*residual,
                        x,
                        parameters.characteristic_velocity *
-                         residual.total_mass(),
+                         residual->total_mass(),
                        jacobi_diagonal);
         totals.newton_iterations += attempt.newton_iterations;
         totals.linear_iterations += attempt.linear_iterations;
@@ -96,16 +98,8 @@ namespace gmpm
 
     ++steps_since_probing;
     TimerOutput::Scope t(timer, "implicit commit");
-    ThetaResidual<dim> residual(transfer,
-                                contact,
-                                walls,
-                                prescribed_motion,
-                                gravity,
-                                n_node_colours,
-                                grains,
-                                dt,
-                                theta);
-    StepReport         report = residual.commit(x);
+    // The converged attempt's residual: same dt and unknowns.
+    StepReport report = residual->commit(x);
     const typename ParticleGridTransfer<dim>::TransferEnergy energy =
       transfer.grid_to_particles(dt, theta, grains);
     // Eq. (85): the theta - 1/2 term, kinetic and strain parts.

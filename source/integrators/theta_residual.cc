@@ -1,4 +1,5 @@
 #include <gmpm/integrators/theta_residual.h>
+#include <gmpm/integrators/trial_momentum.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -70,40 +71,6 @@ namespace gmpm
 
 
   template <int dim>
-  StepReport
-  ThetaResidual<dim>::corrected_momentum(
-    const typename GrainContact<dim>::Evaluation evaluation,
-    ContactDecisions                            *decisions)
-  {
-    for (unsigned int g = 0; g < grains.size(); ++g)
-      {
-        GrainField<dim> &grain = *grains[g];
-        const auto      &m     = grain.mass();
-        const auto      &v0    = grain.velocity();
-        const auto      &f     = grain.force();
-        auto            &p     = grain.new_momentum();
-        // Eq. (41) with f = 0, to n + theta, in momentum form.
-        for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
-          p.local_element(i) =
-            m.local_element(i) * v0.local_element(i) +
-            theta * dt *
-              (f.local_element(i) + m.local_element(i) * gravity[i % dim]);
-        if (prescribed_motion.is_driven(g))
-          prescribed_motion.impose(g, grain, p);
-        p.update_ghost_values();
-      }
-    StepReport report;
-    if (contact)
-      report.grain_contact = contact->apply(grains, evaluation, decisions);
-    for (unsigned int g = 0; g < grains.size(); ++g)
-      if (!prescribed_motion.is_driven(g))
-        report.walls +=
-          walls.apply(*grains[g], grains[g]->new_momentum(), decisions);
-    return report;
-  }
-
-
-  template <int dim>
   void
   ThetaResidual<dim>::residual(const double *x, double *F, const Residual kind)
   {
@@ -115,10 +82,18 @@ namespace gmpm
       kind == Residual::linearized || kind == Residual::simplified;
     decisions.start(perturbed ? ContactDecisions::Mode::replay :
                                 ContactDecisions::Mode::record);
-    corrected_momentum(kind == Residual::newton ? Evaluation::trial_and_freeze :
-                       kind == Residual::simplified ? Evaluation::frozen :
-                                                      Evaluation::trial,
-                       &decisions);
+    corrected_trial_momentum(theta * dt,
+                             gravity,
+                             grains,
+                             contact,
+                             walls,
+                             prescribed_motion,
+                             kind == Residual::newton ?
+                               Evaluation::trial_and_freeze :
+                             kind == Residual::simplified ? Evaluation::frozen :
+                                                            Evaluation::trial,
+                             &decisions,
+                             nullptr);
     for (unsigned int j = 0; j < unknowns.size(); ++j)
       {
         GrainField<dim>   &grain = *grains[unknowns[j].grain];
@@ -216,7 +191,15 @@ namespace gmpm
     const double strain_work = transfer.internal_force(
       dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, true, grains);
     StepReport report =
-      corrected_momentum(GrainContact<dim>::Evaluation::final, nullptr);
+      corrected_trial_momentum(theta * dt,
+                               gravity,
+                               grains,
+                               contact,
+                               walls,
+                               prescribed_motion,
+                               GrainContact<dim>::Evaluation::final,
+                               nullptr,
+                               nullptr);
     for (ContactLedger *ledger : {&report.grain_contact, &report.walls})
       {
         ledger->normal_work /= theta;

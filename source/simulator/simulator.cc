@@ -347,7 +347,7 @@ namespace gmpm
     accumulated_contact                 = ContactLedger();
     accumulated_theta_dissipation       = 0;
     accumulated_lumped_mass_dissipation = 0;
-    time_step_limit                     = std::numeric_limits<double>::max();
+    time_step_limit = std::numeric_limits<double>::infinity();
     statistics->write_row(statistics_row(0, 0., 0., initial, StepReport()));
     if (vtu)
       {
@@ -392,10 +392,7 @@ namespace gmpm
     }
     dt = report.dt;
     // After halvings dt grows back by at most a factor 2 per step.
-    time_step_limit =
-      report.halvings > 0 ?
-        2 * dt :
-        std::min(2 * time_step_limit, std::numeric_limits<double>::max() / 4);
+    time_step_limit = 2 * (report.halvings > 0 ? dt : time_step_limit);
     accumulated_theta_dissipation += report.theta_dissipation;
     accumulated_lumped_mass_dissipation += report.lumped_mass_dissipation;
     summary.newton_iterations += report.solver.newton_iterations;

@@ -196,7 +196,7 @@ namespace gmpm
                    const std::vector<double> &F0,
                    const std::vector<double> &r,
                    std::vector<double>       &Jr,
-                   const Kind                 kind)
+                   const Kind                 kind) const
         {
           Jr.assign(r.size(), 0.);
           const double eps =
@@ -242,8 +242,7 @@ namespace gmpm
         {
           const std::vector<double> r = to_std(X);
           std::vector<double>       Jr;
-          const_cast<JacobianOperator *>(this)->difference(
-            base_x, base_F, r, Jr, Kind::linearized);
+          difference(base_x, base_F, r, Jr, Kind::linearized);
           for (int i = 0; i < Y.MyLength(); ++i)
             Y[0][i] = Jr[i];
           return 0;
@@ -323,8 +322,7 @@ namespace gmpm
             y[i] = w * V[i] / diagonal.values[i];
           for (unsigned int s = 1; s < parameters.jacobi_sweeps; ++s)
             {
-              const_cast<JacobiPreconditioner *>(this)->difference(
-                base_x, base_F, y, My, Kind::simplified);
+              difference(base_x, base_F, y, My, Kind::simplified);
               for (unsigned int i = 0; i < V.size(); ++i)
                 y[i] += w * (V[i] - My[i]) / diagonal.values[i];
             }

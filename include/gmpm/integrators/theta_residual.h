@@ -117,15 +117,6 @@ namespace gmpm
     void
     set_trial_velocity(const double *x);
 
-    /**
-     * The trial momentum m v^0 + theta dt (f + m g) of every grain into
-     * new_momentum() (the prescribed one for driven grains), then the
-     * contact and wall corrections.
-     */
-    StepReport
-    corrected_momentum(const typename GrainContact<dim>::Evaluation evaluation,
-                       ContactDecisions                            *decisions);
-
     ParticleGridTransfer<dim>   &transfer;
     GrainContact<dim>           *contact;
     const Walls<dim>            &walls;

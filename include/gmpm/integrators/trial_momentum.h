@@ -1,0 +1,45 @@
+#ifndef gmpm_integrators_trial_momentum_h
+#define gmpm_integrators_trial_momentum_h
+
+#include <gmpm/contact/contact_decisions.h>
+#include <gmpm/contact/grain_contact.h>
+#include <gmpm/contact/prescribed_motion.h>
+#include <gmpm/contact/walls.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/integrators/time_integrator.h>
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
+
+#include <memory>
+#include <vector>
+
+namespace gmpm
+{
+  /**
+   * The corrected trial momentum of both integrators, in momentum form (no
+   * division by the nodal mass): each grain's new_momentum() becomes
+   * m v~ = m v^0 + @p step (f_int + m g), Eq. (47) (step = dt) or Eq. (41)
+   * to n + theta (step = theta dt), with f = 0; driven grains take m v(t);
+   * then the contact between grains (if @p contact) and the walls correct
+   * it, Eqs. (49)-(55), with @p evaluation and @p decisions passed to the
+   * contact and wall corrections. Owned entries are corrected; ghosts of
+   * new_momentum() are up to date only before the wall correction. The
+   * force() of each grain must hold f_int. With @p timer the grain contact
+   * is timed in the section "grain contact". Returns the ledgers.
+   */
+  template <int dim>
+  StepReport
+  corrected_trial_momentum(
+    const double                                   step,
+    const Tensor<1, dim>                          &gravity,
+    std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+    GrainContact<dim>                             *contact,
+    const Walls<dim>                              &walls,
+    const PrescribedMotion<dim>                   &prescribed_motion,
+    const typename GrainContact<dim>::Evaluation   evaluation,
+    ContactDecisions                              *decisions,
+    TimerOutput                                   *timer);
+} // namespace gmpm
+
+#endif
