@@ -13,14 +13,15 @@
  * HMX disk of radius 4.5 dx at -100 m/s between rigid walls on 17 x 17
  * cells) to @p name, with the implicit solver of Table III but the
  * weighted Jacobi preconditioner, output to @p directory and the extra
- * entries @p time_integration and @p implicit_solver in those
+ * entries @p time_integration, @p implicit_solver and @p material in those
  * subsections.
  */
 inline void
 write_implicit_rebounding_grain(const std::string &name,
                                 const std::string &directory,
                                 const std::string &time_integration,
-                                const std::string &implicit_solver)
+                                const std::string &implicit_solver,
+                                const std::string &material = "")
 {
   write_file(name,
              R"(
@@ -34,6 +35,7 @@ subsection Materials
     set Density = 1900
     set Bulk modulus = 11.36e9
     set Shear modulus = 7.48e9
+)" + material + R"(
   end
 end
 subsection Grains

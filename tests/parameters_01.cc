@@ -128,4 +128,24 @@ main(int argc, char **argv)
       with("set End time",
            "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
            "Preconditioner = multigrid"));
+  run("elastic plastic without yield stress",
+      with("set Density",
+           "    set Density = 2000\n    set Model = elastic plastic\n    set "
+           "Yield stress = 0"));
+  run("binder without viscosity",
+      with("set Density",
+           "    set Density = 2000\n    set Model = viscoplastic binder\n    "
+           "set Viscosity = 0"));
+  run("negative hardening",
+      with("set Density",
+           "    set Density = 2000\n    set Model = elastic plastic\n    set "
+           "Hardening modulus = -1e9"));
+  run("fringe order 0",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Stress diagnostics\n  set "
+           "Fringe order = 0"));
+  run("accumulation window reversed",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Stress diagnostics\n  set "
+           "Accumulation start = 2\n  set Accumulation end = 1"));
 }

@@ -141,7 +141,7 @@ end
   std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
   for (const auto &m : prm.materials.materials)
     materials.push_back(gmpm::create_material_model<dim>(m));
-  gmpm::MaterialPoints<dim> points(grid);
+  gmpm::MaterialPoints<dim> points(grid, materials[0]->n_state_variables());
   points.seed(prm.grains, prm.materials, prm.grain_material);
   std::vector<std::unique_ptr<gmpm::GrainField<dim>>> grains;
   for (unsigned int g = 0; g < 2; ++g)

@@ -66,7 +66,7 @@ end
   std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
   materials.push_back(
     gmpm::create_material_model<dim>(prm.materials.materials[0]));
-  gmpm::MaterialPoints<dim> points(grid);
+  gmpm::MaterialPoints<dim> points(grid, materials[0]->n_state_variables());
   points.seed(prm.grains, prm.materials, prm.grain_material);
   std::vector<std::unique_ptr<gmpm::GrainField<dim>>> grains;
   for (unsigned int g = 0; g < 2; ++g)

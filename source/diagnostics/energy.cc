@@ -31,9 +31,14 @@ namespace gmpm
         const Tensor<1, dim>          v = PP::get_velocity(q.data());
         sums[0] += 0.5 * m * v.norm_square();
         const unsigned int grain = static_cast<unsigned int>(q[PP::grain]);
-        sums[2] += q[PP::volume] *
-                   materials[grain_material[grain]]->strain_energy_density(
-                     PP::get_tensor(q.data(), PP::strain));
+        const MaterialModel<dim> &model = *materials[grain_material[grain]];
+        sums[2] +=
+          q[PP::volume] *
+          model.strain_energy_density(
+            PP::get_tensor(q.data(), PP::strain),
+            PP::get_tensor(q.data(), PP::stress),
+            make_array_view(q.begin() + PP::state,
+                            q.begin() + PP::state + model.n_state_variables()));
         sums[3] += m;
         for (unsigned int d = 0; d < dim; ++d)
           sums[4 + d] += m * v[d];

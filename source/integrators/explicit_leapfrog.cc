@@ -28,8 +28,14 @@ namespace gmpm
   {
     walls.set_time(time + dt);
     prescribed_motion.set_time(time + dt);
-    transfer.internal_force(
-      dt, 1., ParticleGridTransfer<dim>::GridVelocity::current, true, grains);
+    const double plastic_dissipation =
+      transfer
+        .internal_force(dt,
+                        1.,
+                        ParticleGridTransfer<dim>::GridVelocity::current,
+                        true,
+                        grains)
+        .plastic_dissipation;
 
     StepReport report =
       corrected_trial_momentum(dt,
@@ -41,7 +47,8 @@ namespace gmpm
                                GrainContact<dim>::Evaluation::final,
                                nullptr,
                                &timer);
-    report.dt = dt;
+    report.dt                  = dt;
+    report.plastic_dissipation = plastic_dissipation;
     for (auto &grain : grains)
       {
         grain->new_momentum().update_ghost_values();

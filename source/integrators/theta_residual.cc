@@ -188,7 +188,7 @@ namespace gmpm
   ThetaResidual<dim>::commit(const std::vector<double> &x)
   {
     set_trial_velocity(x.data());
-    const double strain_work = transfer.internal_force(
+    const auto work = transfer.internal_force(
       dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, true, grains);
     StepReport report =
       corrected_trial_momentum(theta * dt,
@@ -206,8 +206,9 @@ namespace gmpm
         ledger->friction_work /= theta;
         ledger->bond_work /= theta;
       }
-    report.theta_dissipation = strain_work;
-    report.dt                = dt;
+    report.theta_dissipation   = work.elastic_stress_work;
+    report.plastic_dissipation = work.plastic_dissipation;
+    report.dt                  = dt;
 
     // v^1 from v^theta, Eq. (41).
     for (auto &grain : grains)

@@ -1,3 +1,4 @@
+#include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/io/particle_frame.h>
 
 #include <cmath>
@@ -25,36 +26,48 @@ namespace gmpm
 
 
   template <int dim>
-  double
-  principal_stress_difference(const SymmetricTensor<2, dim> &stress)
+  ParticleFrame<dim>::ParticleFrame(
+    const MaterialPoints<dim>                              &points,
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
+    const std::vector<unsigned int>                        &grain_material,
+    const double                                            fringe_order)
   {
-    const double half_difference = 0.5 * (stress[0][0] - stress[1][1]);
-    return 2 * std::sqrt(half_difference * half_difference +
-                         stress[0][1] * stress[0][1]);
-  }
+    using PP                        = PointProperties<dim>;
+    const unsigned int       n_data = 1 + dim + PP::n_sym + 7;
+    std::vector<PointStress> stress;
+    stress.reserve(points.handler().n_locally_owned_particles());
+    double max_difference = 0;
+    for (const auto &particle : points.handler())
+      {
+        const ArrayView<const double> q = particle.get_properties();
+        const unsigned int grain = static_cast<unsigned int>(q[PP::grain]);
+        stress.push_back(point_stress(q, *materials[grain_material[grain]]));
+        max_difference = std::max(max_difference, stress.back().difference);
+      }
+    max_difference = Utilities::MPI::max(max_difference, points.communicator());
 
-
-  template <int dim>
-  ParticleFrame<dim>::ParticleFrame(const MaterialPoints<dim> &points)
-  {
-    using PP                  = PointProperties<dim>;
-    const unsigned int n_data = 1 + dim + PP::n_sym + 3;
-    patches.reserve(points.handler().n_locally_owned_particles());
+    patches.reserve(stress.size());
     for (const auto &particle : points.handler())
       {
         DataOutBase::Patch<0, dim> patch;
         patch.vertices[0] = particle.get_location();
         patch.patch_index = patches.size();
         patch.data.reinit(n_data, 1);
-        const double *q    = particle.get_properties().data();
-        unsigned int  r    = 0;
-        patch.data(r++, 0) = q[PP::grain];
+        const double      *q = particle.get_properties().data();
+        const PointStress &p = stress[patches.size()];
+        unsigned int       r = 0;
+        patch.data(r++, 0)   = q[PP::grain];
         for (unsigned int d = 0; d < dim; ++d)
           patch.data(r++, 0) = q[PP::velocity + d];
         for (unsigned int k = 0; k < PP::n_sym; ++k)
           patch.data(r++, 0) = q[PP::stress + k];
+        patch.data(r++, 0) = p.sigma_1;
+        patch.data(r++, 0) = p.sigma_2;
+        patch.data(r++, 0) = p.difference;
+        patch.data(r++, 0) = p.von_mises;
+        patch.data(r++, 0) = p.plastic_strain;
         patch.data(r++, 0) =
-          principal_stress_difference(PP::get_tensor(q, PP::stress));
+          fringe_value(p.difference, max_difference, fringe_order);
         patch.data(r++, 0) = q[PP::volume];
         patch.data(r++, 0) = q[PP::mass];
         patches.push_back(std::move(patch));
@@ -79,7 +92,12 @@ namespace gmpm
       names.emplace_back("velocity");
     for (const std::string &s : stress_names<dim>())
       names.push_back(s);
+    names.emplace_back("principal_stress_1");
+    names.emplace_back("principal_stress_2");
     names.emplace_back("principal_stress_difference");
+    names.emplace_back("von_mises_stress");
+    names.emplace_back("equivalent_plastic_strain");
+    names.emplace_back("fringe");
     names.emplace_back("volume");
     names.emplace_back("mass");
     return names;
@@ -104,8 +122,4 @@ namespace gmpm
 
   template class ParticleFrame<2>;
   template class ParticleFrame<3>;
-  template double
-  principal_stress_difference<2>(const SymmetricTensor<2, 2> &);
-  template double
-  principal_stress_difference<3>(const SymmetricTensor<2, 3> &);
 } // namespace gmpm

@@ -1,8 +1,26 @@
 #include <gmpm/materials/linear_elastic.h>
 #include <gmpm/materials/material_model.h>
+#include <gmpm/materials/von_mises_plasticity.h>
 
 namespace gmpm
 {
+  template <int dim>
+  unsigned int
+  MaterialModel<dim>::n_state_variables() const
+  {
+    return 0;
+  }
+
+
+  template <int dim>
+  double
+  MaterialModel<dim>::equivalent_plastic_strain(
+    const ArrayView<const double> &) const
+  {
+    return 0;
+  }
+
+
   template <int dim>
   std::unique_ptr<MaterialModel<dim>>
   create_material_model(const parameters::Material &material)
@@ -13,14 +31,59 @@ namespace gmpm
           return std::make_unique<LinearElastic<dim>>(material.bulk_modulus,
                                                       material.shear_modulus,
                                                       material.density);
+        case parameters::MaterialModel::elastic_plastic:
+        case parameters::MaterialModel::viscoplastic_binder:
+          return std::make_unique<VonMisesPlasticity<dim>>(
+            material.bulk_modulus,
+            material.shear_modulus,
+            material.density,
+            material.yield_stress,
+            material.hardening_modulus,
+            material.viscosity);
       }
     AssertThrow(false, ExcMessage("Unknown material model."));
     return nullptr;
   }
 
 
+  template <int dim>
+  SymmetricTensor<2, 3>
+  embed_in_3d(const SymmetricTensor<2, dim> &t, const double t_zz)
+  {
+    SymmetricTensor<2, 3> full;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = i; j < dim; ++j)
+        full[i][j] = t[i][j];
+    if (dim == 2)
+      full[2][2] = t_zz;
+    return full;
+  }
+
+
+  template <int dim>
+  SymmetricTensor<2, dim>
+  in_plane_part(const SymmetricTensor<2, 3> &t)
+  {
+    SymmetricTensor<2, dim> part;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = i; j < dim; ++j)
+        part[i][j] = t[i][j];
+    return part;
+  }
+
+
+  template class MaterialModel<2>;
+  template class MaterialModel<3>;
   template std::unique_ptr<MaterialModel<2>>
   create_material_model<2>(const parameters::Material &);
   template std::unique_ptr<MaterialModel<3>>
   create_material_model<3>(const parameters::Material &);
+  template SymmetricTensor<2, 3>
+  embed_in_3d<2>(const SymmetricTensor<2, 2> &, const double);
+  template SymmetricTensor<2, 3>
+  embed_in_3d<3>(const SymmetricTensor<2, 3> &, const double);
+  template SymmetricTensor<2, 2>
+  in_plane_part<2>(const SymmetricTensor<2, 3> &);
+  template SymmetricTensor<2, 3>
+  in_plane_part<3>(const SymmetricTensor<2, 3> &);
 } // namespace gmpm

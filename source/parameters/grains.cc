@@ -17,10 +17,12 @@ namespace gmpm
     {
       prm.declare_entry("Shape",
                         "disk",
-                        Patterns::Selection("disk|box"),
+                        Patterns::Selection("disk|box|matrix"),
                         "Shape of the grain: a disk (a ball in 3D) given by "
-                        "Center and Radius, or an axis-aligned box given by "
-                        "Lower corner and Upper corner.");
+                        "Center and Radius, an axis-aligned box given by "
+                        "Lower corner and Upper corner, or a matrix: that box "
+                        "minus every other grain, e.g. a binder holding the "
+                        "grains (Section 2).");
       prm.declare_entry("Center",
                         vector_text<dim>("0.5"),
                         vector_pattern<dim>(),
@@ -63,14 +65,17 @@ namespace gmpm
     void
     Grain<dim>::parse_parameters(ParameterHandler &prm, const std::string &path)
     {
-      shape  = prm.get("Shape") == "disk" ? GrainShape::disk : GrainShape::box;
-      center = get_point<dim>(prm, "Center");
-      radius = prm.get_double("Radius");
-      lower_corner        = get_point<dim>(prm, "Lower corner");
-      upper_corner        = get_point<dim>(prm, "Upper corner");
-      material            = prm.get("Material");
-      velocity            = get_vector<dim>(prm, "Velocity");
-      prescribed_velocity = prm.get("Prescribed velocity");
+      const std::string shape_name = prm.get("Shape");
+      shape                        = shape_name == "disk" ? GrainShape::disk :
+                                     shape_name == "box"  ? GrainShape::box :
+                                                            GrainShape::matrix;
+      center                       = get_point<dim>(prm, "Center");
+      radius                       = prm.get_double("Radius");
+      lower_corner                 = get_point<dim>(prm, "Lower corner");
+      upper_corner                 = get_point<dim>(prm, "Upper corner");
+      material                     = prm.get("Material");
+      velocity                     = get_vector<dim>(prm, "Velocity");
+      prescribed_velocity          = prm.get("Prescribed velocity");
       if (!prescribed_velocity.empty())
         {
           try
@@ -121,7 +126,7 @@ namespace gmpm
     std::pair<Point<dim>, Point<dim>>
     Grain<dim>::bounding_box() const
     {
-      if (shape == GrainShape::box)
+      if (shape != GrainShape::disk)
         return {lower_corner, upper_corner};
       Point<dim> lo = center, hi = center;
       for (unsigned int d = 0; d < dim; ++d)
@@ -170,8 +175,9 @@ namespace gmpm
     {
       if (shape == GrainShape::disk)
         return "disk at " + point_text(center) + ", radius " + to_text(radius);
-      return "box " + point_text(lower_corner) + ".." +
-             point_text(upper_corner);
+      return std::string(shape == GrainShape::matrix ? "matrix in box " :
+                                                       "box ") +
+             point_text(lower_corner) + ".." + point_text(upper_corner);
     }
 
 
@@ -197,10 +203,12 @@ namespace gmpm
         1e-9 * std::max(bounding_box().second.distance(bounding_box().first),
                         other.bounding_box().second.distance(
                           other.bounding_box().first));
+      if ((shape == GrainShape::matrix) != (other.shape == GrainShape::matrix))
+        return false;
       if (shape == GrainShape::disk && other.shape == GrainShape::disk)
         return center.distance(other.center) <
                radius + other.radius - tolerance;
-      if (shape == GrainShape::box && other.shape == GrainShape::box)
+      if (shape != GrainShape::disk && other.shape != GrainShape::disk)
         {
           for (unsigned int d = 0; d < dim; ++d)
             if (upper_corner[d] <= other.lower_corner[d] + tolerance ||

@@ -70,6 +70,7 @@ namespace gmpm
       Boundary<dim>::declare_parameters(prm);
       Contact::declare_parameters(prm);
       Output::declare_parameters(prm);
+      StressDiagnostics::declare_parameters(prm);
     }
 
 
@@ -86,6 +87,7 @@ namespace gmpm
       boundary.parse_parameters(prm);
       contact.parse_parameters(prm);
       output.parse_parameters(prm, filename);
+      stress_diagnostics.parse_parameters(prm);
       check_consistency();
     }
 

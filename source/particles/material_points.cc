@@ -5,11 +5,12 @@
 namespace gmpm
 {
   template <int dim>
-  MaterialPoints<dim>::MaterialPoints(const BackgroundGrid<dim> &grid)
+  MaterialPoints<dim>::MaterialPoints(const BackgroundGrid<dim> &grid,
+                                      const unsigned int         n_state)
     : grid(grid)
     , particle_handler(grid.triangulation(),
                        grid.mapping(),
-                       PointProperties<dim>::n_properties)
+                       PointProperties<dim>::n_properties(n_state))
     , n_lost_local(0)
   {
     particle_handler.signals.particle_lost.connect(
@@ -57,6 +58,13 @@ namespace gmpm
     // seeded at the periodic image.
     const std::vector<Tensor<1, dim>> shifts = grid.periodic_shifts();
     std::vector<Seed>                 seeds;
+    // A matrix takes the points no other grain has.
+    std::vector<unsigned int> seeding_order;
+    for (const bool matrix : {false, true})
+      for (unsigned int g = 0; g < grains.grains.size(); ++g)
+        if ((grains.grains[g].shape == parameters::GrainShape::matrix) ==
+            matrix)
+          seeding_order.push_back(g);
     for (const auto &cell : grid.triangulation().active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -67,14 +75,18 @@ namespace gmpm
               for (unsigned int d = 0; d < dim; ++d)
                 x[d] += ref[d] * h[d];
               bool seeded = false;
-              for (unsigned int g = 0; g < grains.grains.size() && !seeded; ++g)
-                for (const Tensor<1, dim> &shift : shifts)
-                  if (grains.grains[g].contains(x + shift))
-                    {
-                      seeds.push_back({x, ref, g, cell});
-                      seeded = true;
-                      break;
-                    }
+              for (const unsigned int g : seeding_order)
+                {
+                  for (const Tensor<1, dim> &shift : shifts)
+                    if (grains.grains[g].contains(x + shift))
+                      {
+                        seeds.push_back({x, ref, g, cell});
+                        seeded = true;
+                        break;
+                      }
+                  if (seeded)
+                    break;
+                }
             }
         }
 
@@ -91,16 +103,18 @@ namespace gmpm
       {
         const Seed              &s = seeds[i];
         Particles::Particle<dim> particle(s.location, s.reference, first + i);
-        auto    it = particle_handler.insert_particle(particle, s.cell);
-        double *p  = it->get_properties().data();
+        auto it = particle_handler.insert_particle(particle, s.cell);
+        const ArrayView<double>     properties = it->get_properties();
+        double                     *p          = properties.data();
         const parameters::Material &material =
           materials.materials[grain_material[s.grain]];
         p[PP::grain]  = s.grain;
         p[PP::mass]   = material.density * point_volume;
         p[PP::volume] = point_volume;
         PP::set_velocity(p, grains.grains[s.grain].velocity);
-        for (unsigned int c = 0; c < 2 * PP::n_sym; ++c)
-          p[PP::stress + c] = 0;
+        // Unstressed, unstrained, no plastic strain.
+        for (unsigned int c = PP::stress; c < properties.size(); ++c)
+          p[c] = 0;
       }
     particle_handler.update_cached_numbers();
   }
@@ -127,6 +141,14 @@ namespace gmpm
   MaterialPoints<dim>::handler() const
   {
     return particle_handler;
+  }
+
+
+  template <int dim>
+  MPI_Comm
+  MaterialPoints<dim>::communicator() const
+  {
+    return grid.triangulation().get_communicator();
   }
 
 

@@ -1,3 +1,4 @@
+#include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/integrators/explicit_leapfrog.h>
 #include <gmpm/integrators/implicit_theta.h>
 #include <gmpm/io/grid_frame.h>
@@ -32,6 +33,19 @@ namespace gmpm
     }
 
 
+    /** State variables per point: the most any material needs. */
+    template <int dim>
+    unsigned int
+    n_state_variables(
+      const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
+    {
+      unsigned int n = 0;
+      for (const auto &m : materials)
+        n = std::max(n, m->n_state_variables());
+      return n;
+    }
+
+
     std::vector<StatisticsFile::Column>
     statistics_columns(const unsigned int dim)
     {
@@ -43,7 +57,9 @@ namespace gmpm
          "k = sum_p m_p v_p^2 / 2, Eq. (28) (J; J/m in 2D)"},
         {"grid_kinetic_energy",
          "K = sum_gi m_gi v_gi^2 / 2, lumped grid mass, K <= k (J; J/m)"},
-        {"strain_energy", "s = sum_p V_p e_p : T : e_p / 2, Eq. (78) (J; J/m)"},
+        {"strain_energy",
+         "s = sum_p V_p e_e,p : T : e_e,p / 2, Eq. (78), with the elastic "
+         "strain e_e (J; J/m)"},
         {"total_energy", "E = k + s (J; J/m)"},
         {"relative_energy_change", "(E - E^0) / E^0 (-)"}};
       const char *axis[] = {"x", "y", "z"};
@@ -91,7 +107,8 @@ namespace gmpm
          ">= 0 (J; J/m)"});
       columns.push_back({"dissipated_energy",
                          "theta_dissipation + lumped_mass_dissipation + "
-                         "friction_dissipation (J; J/m)"});
+                         "friction_dissipation + plastic_dissipation "
+                         "(J; J/m)"});
       columns.push_back(
         {"energy_balance",
          "(E + dissipated_energy - normal_contact_work - bond_work - E^0) "
@@ -109,6 +126,20 @@ namespace gmpm
         {"nonlinear_residual",
          "||F||_2 / F_scale at the end of that step, Eq. (96)"});
       columns.push_back({"dt_halvings", "halvings of dt in that step (8.2)"});
+      columns.push_back(
+        {"plastic_dissipation",
+         "energy dissipated by plastic flow so far, minus Eq. (83), >= 0 "
+         "(J; J/m)"});
+      columns.push_back(
+        {"mean_stress_difference",
+         "volume-weighted mean of the in-plane principal stress difference "
+         "sigma_1 - sigma_2 over all points (Pa)"});
+      columns.push_back({"max_stress_difference",
+                         "largest sigma_1 - sigma_2 of any point (Pa)"});
+      columns.push_back(
+        {"fraction_above_threshold",
+         "fraction of the grain area with sigma_1 - sigma_2 above 'Stress "
+         "diagnostics/Stress threshold' (-)"});
       return columns;
     }
   } // namespace
@@ -126,7 +157,7 @@ namespace gmpm
            parameters.boundary.periodic_directions())
     , grid_nodes(grid)
     , materials(create_materials<dim>(parameters.materials))
-    , points(grid)
+    , points(grid, n_state_variables(materials))
     , transfer(grid, points, materials, parameters.grain_material)
     , prescribed_motion(parameters.grains)
     , contact(parameters.grains.grains.size() > 1 ?
@@ -248,8 +279,10 @@ namespace gmpm
       Utilities::MPI::sum(accumulated_theta_dissipation, communicator);
     const double lumped_mass_dissipation =
       Utilities::MPI::sum(accumulated_lumped_mass_dissipation, communicator);
-    const double dissipated =
-      theta_dissipation + lumped_mass_dissipation - sums[3];
+    const double plastic_dissipation =
+      Utilities::MPI::sum(accumulated_plastic_dissipation, communicator);
+    const double dissipated = theta_dissipation + lumped_mass_dissipation -
+                              sums[3] + plastic_dissipation;
     row.push_back(theta_dissipation);
     row.push_back(lumped_mass_dissipation);
     row.push_back(dissipated);
@@ -263,6 +296,11 @@ namespace gmpm
     row.push_back(report.solver.residual_evaluations);
     row.push_back(report.solver.relative_residual);
     row.push_back(report.halvings);
+    row.push_back(plastic_dissipation);
+    const StressHistogram stress = stress_histogram();
+    row.push_back(stress.mean());
+    row.push_back(stress.maximum());
+    row.push_back(stress.fraction_above_threshold());
     return row;
   }
 
@@ -272,7 +310,37 @@ namespace gmpm
   Simulator<dim>::write_frames(const double time)
   {
     if (particle_series)
-      particle_series->write_frame(ParticleFrame<dim>(points), time);
+      particle_series->write_frame(
+        ParticleFrame<dim>(points,
+                           materials,
+                           prm.grain_material,
+                           prm.stress_diagnostics.fringe_order),
+        time);
+    {
+      const parameters::StressDiagnostics &sd        = prm.stress_diagnostics;
+      const StressHistogram                histogram = stress_histogram();
+      std::ostringstream                   name, description;
+      name << prm.output.directory << "/stress_histogram." << std::setw(4)
+           << std::setfill('0') << n_frames << ".txt";
+      description << "t = " << time << " s";
+      histogram.write(name.str(), description.str(), communicator);
+      if (time >= sd.accumulation_start && time <= sd.accumulation_end)
+        {
+          if (accumulated_histogram)
+            accumulated_histogram->add(histogram);
+          else
+            accumulated_histogram =
+              std::make_unique<StressHistogram>(histogram);
+          std::ostringstream window;
+          window << "accumulated over the output frames with "
+                 << sd.accumulation_start << " s <= t <= " << time << " s";
+          accumulated_histogram->write(prm.output.directory +
+                                         "/stress_histogram_accumulated.txt",
+                                       window.str(),
+                                       communicator);
+        }
+    }
+    ++n_frames;
     if (grid_series)
       {
         grid_nodes.sum_grains(grains);
@@ -347,6 +415,9 @@ namespace gmpm
     accumulated_contact                 = ContactLedger();
     accumulated_theta_dissipation       = 0;
     accumulated_lumped_mass_dissipation = 0;
+    accumulated_plastic_dissipation     = 0;
+    n_frames                            = 0;
+    accumulated_histogram.reset();
     time_step_limit = std::numeric_limits<double>::infinity();
     statistics->write_row(statistics_row(0, 0., 0., initial, StepReport()));
     if (vtu)
@@ -395,6 +466,7 @@ namespace gmpm
     time_step_limit = 2 * (report.halvings > 0 ? dt : time_step_limit);
     accumulated_theta_dissipation += report.theta_dissipation;
     accumulated_lumped_mass_dissipation += report.lumped_mass_dissipation;
+    accumulated_plastic_dissipation += report.plastic_dissipation;
     summary.newton_iterations += report.solver.newton_iterations;
     summary.linear_iterations += report.solver.linear_iterations;
     summary.residual_evaluations += report.solver.residual_evaluations;
@@ -495,6 +567,20 @@ namespace gmpm
   {
     return compute_energy_balance(
       points, grains, materials, prm.grain_material, communicator);
+  }
+
+
+  template <int dim>
+  StressHistogram
+  Simulator<dim>::stress_histogram() const
+  {
+    const parameters::StressDiagnostics &sd = prm.stress_diagnostics;
+    return measure_stress_histogram(points,
+                                    materials,
+                                    prm.grain_material,
+                                    sd.histogram_bins,
+                                    sd.histogram_maximum,
+                                    sd.threshold);
   }
 
 

@@ -177,7 +177,7 @@ namespace gmpm
 
 
   template <int dim>
-  double
+  typename ParticleGridTransfer<dim>::InternalWork
   ParticleGridTransfer<dim>::internal_force(const double       dt,
                                             const double       theta,
                                             const GridVelocity field,
@@ -207,19 +207,29 @@ namespace gmpm
           stress[g][0] = nullptr;
       }
 
-    double strain_work = 0;
+    InternalWork        work;
+    std::vector<double> new_state;
     for (PointCache &c : cache)
       {
         double                       *q = c.properties;
         const SymmetricTensor<2, dim> de =
           dt * strain_rate(c, velocity[c.grain]); // Eqs. (38), (46)
-        const double                  V0     = q[PP::volume];
-        const double                  V1     = V0 * (1. + trace(de)); // (39)
-        const SymmetricTensor<2, dim> sigma0 = PP::get_tensor(q, PP::stress);
-        const SymmetricTensor<2, dim> sigma1 =
-          material[c.grain]->updated_stress(sigma0, de); // (40)
-        const bool   centred = theta < 1;
-        const double V       = centred ? theta * V1 + (1 - theta) * V0 : V1;
+        const double                  V0      = q[PP::volume];
+        const double                  V1      = V0 * (1. + trace(de)); // (39)
+        const SymmetricTensor<2, dim> sigma0  = PP::get_tensor(q, PP::stress);
+        const MaterialModel<dim>     &model   = *material[c.grain];
+        const unsigned int            n_state = model.n_state_variables();
+        new_state.resize(n_state);
+        const StressUpdate<dim> update =
+          model.update(sigma0,
+                       make_array_view(q + PP::state, q + PP::state + n_state),
+                       de,
+                       dt,
+                       theta,
+                       make_array_view(new_state)); // (40)
+        const SymmetricTensor<2, dim> &sigma1  = update.stress;
+        const bool                     centred = theta < 1;
+        const double V = centred ? theta * V1 + (1 - theta) * V0 : V1;
         const SymmetricTensor<2, dim> sigma =
           centred ? theta * sigma1 + (1 - theta) * sigma0 : sigma1;
         if (commit)
@@ -227,7 +237,9 @@ namespace gmpm
             q[PP::volume] = V1;
             PP::set_tensor(q, PP::stress, sigma1);
             PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
-            strain_work += V * ((sigma1 - sigma0) * de);
+            std::copy(new_state.begin(), new_state.end(), q + PP::state);
+            work.elastic_stress_work += V * update.elastic_stress_work;
+            work.plastic_dissipation += V * update.plastic_work;
           }
 
         // First term of Eqs. (41), (47): -sum_p grad_pi . sigma_p V_p.
@@ -253,7 +265,7 @@ namespace gmpm
           for (unsigned int d = 0; d < dim; ++d)
             grain->assemble(grain->stress_row(d));
       }
-    return strain_work;
+    return work;
   }
 
 

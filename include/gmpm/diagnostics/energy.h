@@ -20,7 +20,7 @@ namespace gmpm
     double particle_kinetic;
     /** K = sum_gi m_gi v_gi^2 / 2 with the lumped mass; K <= k. */
     double grid_kinetic;
-    /** s = sum_p V_p e_p : T : e_p / 2, Eq. (78). */
+    /** s = sum_p V_p e_e,p : T : e_e,p / 2, Eq. (78), elastic strain. */
     double strain;
     /** sum_p m_p v_p. */
     Tensor<1, dim> momentum;

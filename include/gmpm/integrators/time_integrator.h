@@ -25,6 +25,8 @@ namespace gmpm
     double theta_dissipation = 0;
     /** -L, the lumped-mass decrement of Eq. (84), >= 0 (J; J/m). */
     double lumped_mass_dissipation = 0;
+    /** -P, the plastic work of Eq. (83) (J; J/m). */
+    double plastic_dissipation = 0;
     /** Newton-Krylov totals over all attempts (implicit only). */
     solvers::SolveReport solver;
     /** Times dt was halved in this step (Section 8.2). */

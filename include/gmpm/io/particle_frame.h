@@ -1,10 +1,12 @@
 #ifndef gmpm_io_particle_frame_h
 #define gmpm_io_particle_frame_h
 
+#include <gmpm/materials/material_model.h>
 #include <gmpm/particles/material_points.h>
 
 #include <deal.II/base/data_out_base.h>
 
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -15,14 +17,24 @@ namespace gmpm
 
   /**
    * The locally owned material points as VTU vertices with the fields
-   * grain, velocity, stress components, the in-plane principal stress
-   * difference sigma_1 - sigma_2, volume and mass.
+   * grain, velocity, stress components, the in-plane principal stresses
+   * sigma_1 >= sigma_2, their difference, the von Mises stress, the
+   * equivalent plastic strain, the fringe value (126), volume and mass.
    */
   template <int dim>
   class ParticleFrame : public DataOutInterface<0, dim>
   {
   public:
-    explicit ParticleFrame(const MaterialPoints<dim> &points);
+    /**
+     * @p grain_material maps a grain to an entry of @p materials;
+     * @p fringe_order is f_no of Eq. (126). Collective (the fringe needs the
+     * largest stress difference over all ranks).
+     */
+    ParticleFrame(
+      const MaterialPoints<dim>                              &points,
+      const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
+      const std::vector<unsigned int>                        &grain_material,
+      const double                                            fringe_order);
 
   private:
     const std::vector<DataOutBase::Patch<0, dim>> &
@@ -40,11 +52,6 @@ namespace gmpm
 
     std::vector<DataOutBase::Patch<0, dim>> patches;
   };
-
-  /** In-plane (x-y) principal stress difference sigma_1 - sigma_2 >= 0. */
-  template <int dim>
-  double
-  principal_stress_difference(const SymmetricTensor<2, dim> &stress);
 } // namespace gmpm
 
 #endif

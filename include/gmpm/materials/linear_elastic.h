@@ -18,12 +18,23 @@ namespace gmpm
     /** @p K bulk modulus (Pa), @p mu shear modulus (Pa), @p rho (kg/m^3). */
     LinearElastic(const double K, const double mu, const double rho);
 
-    SymmetricTensor<2, dim>
-    updated_stress(const SymmetricTensor<2, dim> &stress,
-                   const SymmetricTensor<2, dim> &de) const override;
+    StressUpdate<dim>
+    update(const SymmetricTensor<2, dim> &stress,
+           const ArrayView<const double> &state,
+           const SymmetricTensor<2, dim> &de,
+           const double                   dt,
+           const double                   theta,
+           const ArrayView<double>       &new_state) const override;
 
     double
-    strain_energy_density(const SymmetricTensor<2, dim> &strain) const override;
+    strain_energy_density(const SymmetricTensor<2, dim> &strain,
+                          const SymmetricTensor<2, dim> &stress,
+                          const ArrayView<const double> &state) const override;
+
+    SymmetricTensor<2, 3>
+    full_stress(const SymmetricTensor<2, dim> &strain,
+                const SymmetricTensor<2, dim> &stress,
+                const ArrayView<const double> &state) const override;
 
     double
     density() const override;

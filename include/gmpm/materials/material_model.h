@@ -3,6 +3,7 @@
 
 #include <gmpm/parameters/materials.h>
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <memory>
@@ -11,11 +12,33 @@ namespace gmpm
 {
   using namespace dealii;
 
+  /** What a constitutive update over one step gives (Eqs. (40), (45)). */
+  template <int dim>
+  struct StressUpdate
+  {
+    /** sigma^1, the in-plane (2D) or full (3D) stress at the step's end. */
+    SymmetricTensor<2, dim> stress;
+    /**
+     * sigma^theta : (e_pl^1 - e_pl^0), the plastic work per unit volume
+     * of Eq. (83) with sigma^theta = theta sigma^1 + (1 - theta) sigma^0,
+     * out-of-plane components included (J/m^3); zero for elastic models.
+     */
+    double plastic_work = 0;
+    /**
+     * (sigma^1 - sigma^0) : (e_e^1 - e_e^0), the strain part of the
+     * theta - 1/2 term of Eq. (85) per unit volume (J/m^3).
+     */
+    double elastic_stress_work = 0;
+  };
+
   /**
    * A constitutive model: the stress update sigma^1 = sigma^0 + T : de of
-   * Eqs. (2), (40), (45) for a strain increment de. The update is a pure
-   * function of its arguments, so trial states can be evaluated without
-   * committing anything.
+   * Eqs. (2), (40), (45) for a strain increment de, with whatever plastic
+   * correction the model makes (5)-(6). A model keeps the state it needs
+   * beyond stress and strain (e.g. the equivalent plastic strain) in
+   * n_state_variables() numbers per material point; an elastic model keeps
+   * none. The update is a pure function of its arguments, so trial states
+   * can be evaluated without committing anything.
    */
   template <int dim>
   class MaterialModel
@@ -23,14 +46,45 @@ namespace gmpm
   public:
     virtual ~MaterialModel() = default;
 
-    /** The stress after the strain increment @p de from stress @p stress. */
-    virtual SymmetricTensor<2, dim>
-    updated_stress(const SymmetricTensor<2, dim> &stress,
-                   const SymmetricTensor<2, dim> &de) const = 0;
+    /** Numbers of internal state each material point of this model keeps. */
+    virtual unsigned int
+    n_state_variables() const;
 
-    /** Strain energy density (1/2) e : T : e (J/m^3), Eq. (78). */
+    /**
+     * The update over a step of length @p dt (s) from stress @p stress and
+     * internal state @p state by the strain increment @p de; the state at
+     * the end goes to @p new_state (as long as @p state). @p theta weights
+     * the plastic work (83).
+     */
+    virtual StressUpdate<dim>
+    update(const SymmetricTensor<2, dim> &stress,
+           const ArrayView<const double> &state,
+           const SymmetricTensor<2, dim> &de,
+           const double                   dt,
+           const double                   theta,
+           const ArrayView<double>       &new_state) const = 0;
+
+    /**
+     * Stored elastic energy per unit volume (J/m^3), Eq. (78): (1/2)
+     * e_e : T : e_e, from the total strain @p strain or the stress.
+     */
     virtual double
-    strain_energy_density(const SymmetricTensor<2, dim> &strain) const = 0;
+    strain_energy_density(const SymmetricTensor<2, dim> &strain,
+                          const SymmetricTensor<2, dim> &stress,
+                          const ArrayView<const double> &state) const = 0;
+
+    /**
+     * The stress with its out-of-plane component: in 2D (plane strain)
+     * sigma_zz, which the in-plane stress does not carry; in 3D the stress.
+     */
+    virtual SymmetricTensor<2, 3>
+    full_stress(const SymmetricTensor<2, dim> &strain,
+                const SymmetricTensor<2, dim> &stress,
+                const ArrayView<const double> &state) const = 0;
+
+    /** Equivalent plastic strain eps_p (-); zero for elastic models. */
+    virtual double
+    equivalent_plastic_strain(const ArrayView<const double> &state) const;
 
     /** Mass density (kg/m^3). */
     virtual double
@@ -45,6 +99,16 @@ namespace gmpm
   template <int dim>
   std::unique_ptr<MaterialModel<dim>>
   create_material_model(const parameters::Material &material);
+
+  /** A 2D (x-y) tensor as the in-plane part of a 3D one; 3D unchanged. */
+  template <int dim>
+  SymmetricTensor<2, 3>
+  embed_in_3d(const SymmetricTensor<2, dim> &t, const double t_zz);
+
+  /** The in-plane (x-y) part of a 3D tensor. */
+  template <int dim>
+  SymmetricTensor<2, dim>
+  in_plane_part(const SymmetricTensor<2, 3> &t);
 } // namespace gmpm
 
 #endif

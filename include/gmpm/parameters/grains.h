@@ -17,7 +17,9 @@ namespace gmpm
     enum class GrainShape
     {
       disk,
-      box
+      box,
+      /** A box minus every other grain: a binder between the grains. */
+      matrix
     };
 
     /** One subsection "Grains/Grain N". */
@@ -46,7 +48,10 @@ namespace gmpm
       void
       parse_parameters(ParameterHandler &prm, const std::string &path);
 
-      /** Whether the shape contains @p p (closed set). */
+      /**
+       * Whether the shape contains @p p (closed set); for a matrix, whether
+       * its box does (seeding gives points inside other grains to those).
+       */
       bool
       contains(const Point<dim> &p) const;
       /** Axis-aligned bounding box of the shape. */
@@ -58,7 +63,10 @@ namespace gmpm
       /** This grain moved by @p shift. */
       Grain<dim>
       shifted(const Tensor<1, dim> &shift) const;
-      /** Whether this shape and @p other have interior points in common. */
+      /**
+       * Whether this shape and @p other have interior points in common; a
+       * matrix overlaps only another matrix.
+       */
       bool
       overlaps(const Grain<dim> &other) const;
     };

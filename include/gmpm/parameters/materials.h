@@ -15,7 +15,12 @@ namespace gmpm
     /** Constitutive models a material can use (materials/ module). */
     enum class MaterialModel
     {
-      linear_elastic
+      /** Eq. (2) with constant T. */
+      linear_elastic,
+      /** Von Mises yield, radial return (5)-(6), linear hardening. */
+      elastic_plastic,
+      /** Von Mises overstress with a viscosity (Bingham-Perzyna). */
+      viscoplastic_binder
     };
 
     /** One subsection "Materials/Material N". */
@@ -29,6 +34,12 @@ namespace gmpm
       double bulk_modulus;
       /** Shear modulus mu (Pa). */
       double shear_modulus;
+      /** Initial yield stress sigma_y0 (Pa); plastic models only. */
+      double yield_stress = 0;
+      /** Linear isotropic hardening modulus H = d sigma_y / d eps_p (Pa). */
+      double hardening_modulus = 0;
+      /** Binder viscosity eta (Pa s); zero for rate-independent models. */
+      double viscosity = 0;
 
       static void
       declare_parameters(ParameterHandler &prm);

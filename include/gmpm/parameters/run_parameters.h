@@ -8,6 +8,7 @@
 #include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/parameters/materials.h>
 #include <gmpm/parameters/output.h>
+#include <gmpm/parameters/stress_diagnostics.h>
 #include <gmpm/parameters/time_integration.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -44,6 +45,7 @@ namespace gmpm
       Boundary<dim>        boundary;
       Contact              contact;
       Output               output;
+      StressDiagnostics    stress_diagnostics;
       /** Material index of every grain. */
       std::vector<unsigned int> grain_material;
 

@@ -23,7 +23,8 @@ namespace gmpm
   class MaterialPoints
   {
   public:
-    explicit MaterialPoints(const BackgroundGrid<dim> &grid);
+    /** Points with @p n_state material state variables each. */
+    MaterialPoints(const BackgroundGrid<dim> &grid, const unsigned int n_state);
 
     /**
      * Seed every grain with the points of a regular k x k (x k) sub-grid of
@@ -47,6 +48,10 @@ namespace gmpm
     handler();
     const Particles::ParticleHandler<dim> &
     handler() const;
+
+    /** The communicator of the grid. */
+    MPI_Comm
+    communicator() const;
 
     /** Number of particles over all ranks. */
     types::particle_index

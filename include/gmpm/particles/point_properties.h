@@ -25,6 +25,10 @@ namespace gmpm
    * | velocity | dim   | v_p (m/s), Eq. (43)                       |
    * | stress   | n_sym | sigma_p (Pa), Eq. (45)                    |
    * | strain   | n_sym | e_p, total small strain, Eqs. (46), (78)  |
+   * | state    | n_s   | the material model's internal state       |
+   *
+   * n_s is the largest MaterialModel::n_state_variables() of the run's
+   * materials: zero when every material is elastic.
    */
   template <int dim>
   struct PointProperties
@@ -32,13 +36,20 @@ namespace gmpm
     static constexpr unsigned int n_sym =
       SymmetricTensor<2, dim>::n_independent_components;
 
-    static constexpr unsigned int grain        = 0;
-    static constexpr unsigned int mass         = 1;
-    static constexpr unsigned int volume       = 2;
-    static constexpr unsigned int velocity     = 3;
-    static constexpr unsigned int stress       = velocity + dim;
-    static constexpr unsigned int strain       = stress + n_sym;
-    static constexpr unsigned int n_properties = strain + n_sym;
+    static constexpr unsigned int grain    = 0;
+    static constexpr unsigned int mass     = 1;
+    static constexpr unsigned int volume   = 2;
+    static constexpr unsigned int velocity = 3;
+    static constexpr unsigned int stress   = velocity + dim;
+    static constexpr unsigned int strain   = stress + n_sym;
+    static constexpr unsigned int state    = strain + n_sym;
+
+    /** Properties per point with @p n_state state variables. */
+    static constexpr unsigned int
+    n_properties(const unsigned int n_state)
+    {
+      return state + n_state;
+    }
 
     static Tensor<1, dim>
     get_velocity(const double *properties);

@@ -4,6 +4,7 @@
 #include <gmpm/contact/grain_contact.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/diagnostics/energy.h>
+#include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/fields/grid_nodes.h>
 #include <gmpm/grid/background_grid.h>
@@ -86,6 +87,10 @@ namespace gmpm
     EnergyBalance<dim>
     energy_balance() const;
 
+    /** Histogram of sigma_1 - sigma_2 now, Fig. 15 (collective). */
+    StressHistogram
+    stress_histogram() const;
+
     /** Simulated time reached. */
     double
     current_time() const;
@@ -132,6 +137,12 @@ namespace gmpm
     /** This rank's theta and lumped-mass dissipation so far, Eq. (85). */
     double accumulated_theta_dissipation;
     double accumulated_lumped_mass_dissipation;
+    /** This rank's plastic dissipation so far, Eq. (83). */
+    double accumulated_plastic_dissipation;
+    /** VTU frames written so far; numbers the histogram files. */
+    unsigned int n_frames;
+    /** Histogram summed over the frames in the accumulation window. */
+    std::unique_ptr<StressHistogram> accumulated_histogram;
     /** Upper bound on dt while it grows back after halvings (s). */
     double                                time_step_limit;
     RunSummary                            summary;

@@ -79,12 +79,22 @@ namespace gmpm
      * theta = 1 and the current velocity this is the explicit update
      * (44)-(46). Bonds get the mass-weighted nodal stress of sigma^theta.
      *
-     * With @p commit the points take e^1, V^1 and sigma^1, and the result
-     * is this rank's sum_p V_p^theta (sigma^1 - sigma^0) : (e^1 - e^0), the
-     * strain part of the theta - 1/2 term of Eq. (85); otherwise no point
-     * changes and the result is 0.
+     * With @p commit the points take e^1, V^1, sigma^1 and the material
+     * state at level 1, and the result holds this rank's work sums;
+     * otherwise no point changes and the result is zero.
      */
-    double
+    struct InternalWork
+    {
+      /**
+       * sum_p V_p^theta (sigma^1 - sigma^0) : (e_e^1 - e_e^0), the strain
+       * part of the theta - 1/2 term of Eq. (85) (J; J/m in 2D).
+       */
+      double elastic_stress_work = 0;
+      /** -P of Eq. (83): sum_p V_p^theta sigma^theta : de_pl (J; J/m). */
+      double plastic_dissipation = 0;
+    };
+
+    InternalWork
     internal_force(const double       dt,
                    const double       theta,
                    const GridVelocity field,

@@ -1,0 +1,139 @@
+#include <gmpm/materials/von_mises_plasticity.h>
+
+#include <cmath>
+
+namespace gmpm
+{
+  template <int dim>
+  VonMisesPlasticity<dim>::VonMisesPlasticity(const double K,
+                                              const double mu,
+                                              const double rho,
+                                              const double sigma_y0,
+                                              const double H,
+                                              const double eta)
+    : K(K)
+    , mu(mu)
+    , rho(rho)
+    , sigma_y0(sigma_y0)
+    , H(H)
+    , eta(eta)
+  {}
+
+
+  template <int dim>
+  unsigned int
+  VonMisesPlasticity<dim>::n_state_variables() const
+  {
+    return dim == 2 ? 2 : 1;
+  }
+
+
+  template <int dim>
+  double
+  VonMisesPlasticity<dim>::yield_stress(const double eps_p) const
+  {
+    return sigma_y0 + H * eps_p;
+  }
+
+
+  template <int dim>
+  StressUpdate<dim>
+  VonMisesPlasticity<dim>::update(const SymmetricTensor<2, dim> &stress,
+                                  const ArrayView<const double> &state,
+                                  const SymmetricTensor<2, dim> &de,
+                                  const double                   dt,
+                                  const double                   theta,
+                                  const ArrayView<double> &new_state) const
+  {
+    const SymmetricTensor<2, 3> sigma0 = full_stress(de, stress, state);
+    const SymmetricTensor<2, 3> de_3   = embed_in_3d<dim>(de, 0.);
+
+    // Elastic predictor, Eq. (40).
+    const SymmetricTensor<2, 3> trial =
+      sigma0 + (K - 2. / 3. * mu) * trace(de_3) * unit_symmetric_tensor<3>() +
+      2 * mu * de_3;
+    const SymmetricTensor<2, 3> s_trial = deviator(trial);
+    const double                s_norm  = s_trial.norm();
+    const double                eps_p0  = state[eps_p_entry];
+    const double                overstress =
+      s_norm - std::sqrt(2. / 3.) * yield_stress(eps_p0);
+
+    // Radial return (6): de_pl = d lambda s_trial / |s_trial|, with d lambda
+    // from the consistency condition |s^1| = sqrt(2/3) sigma_y(eps_p^1), or
+    // for the binder |s^1| - sqrt(2/3) sigma_y = 2 eta d lambda / dt.
+    double d_lambda = 0;
+    if (overstress > 0)
+      d_lambda =
+        overstress / (2 * mu + 2. / 3. * H + (eta > 0 ? 2 * eta / dt : 0.));
+    const SymmetricTensor<2, 3> de_pl =
+      d_lambda > 0 ? (d_lambda / s_norm) * s_trial : SymmetricTensor<2, 3>();
+    const SymmetricTensor<2, 3> sigma1 = trial - 2 * mu * de_pl;
+
+    new_state[eps_p_entry] = eps_p0 + std::sqrt(2. / 3.) * d_lambda;
+    if (dim == 2)
+      new_state[sigma_zz_entry] = sigma1[2][2];
+
+    StressUpdate<dim> result;
+    result.stress = in_plane_part<dim>(sigma1);
+    // Eq. (83), per unit volume.
+    result.plastic_work = (theta * sigma1 + (1 - theta) * sigma0) * de_pl;
+    result.elastic_stress_work = (sigma1 - sigma0) * (de_3 - de_pl);
+    return result;
+  }
+
+
+  template <int dim>
+  double
+  VonMisesPlasticity<dim>::strain_energy_density(
+    const SymmetricTensor<2, dim> &strain,
+    const SymmetricTensor<2, dim> &stress,
+    const ArrayView<const double> &state) const
+  {
+    // (1/2) sigma : T^-1 : sigma = (1/2) e_e : T : e_e, Eq. (78).
+    const SymmetricTensor<2, 3> sigma = full_stress(strain, stress, state);
+    const double                p     = trace(sigma);
+    const SymmetricTensor<2, 3> s     = deviator(sigma);
+    return p * p / (18 * K) + (s * s) / (4 * mu);
+  }
+
+
+  template <int dim>
+  SymmetricTensor<2, 3>
+  VonMisesPlasticity<dim>::full_stress(
+    const SymmetricTensor<2, dim> &,
+    const SymmetricTensor<2, dim> &stress,
+    const ArrayView<const double> &state) const
+  {
+    return embed_in_3d<dim>(stress, dim == 2 ? state[sigma_zz_entry] : 0.);
+  }
+
+
+  template <int dim>
+  double
+  VonMisesPlasticity<dim>::equivalent_plastic_strain(
+    const ArrayView<const double> &state) const
+  {
+    return state[eps_p_entry];
+  }
+
+
+  template <int dim>
+  double
+  VonMisesPlasticity<dim>::density() const
+  {
+    return rho;
+  }
+
+
+  template <int dim>
+  double
+  VonMisesPlasticity<dim>::wave_speed() const
+  {
+    // Eq. (121): the elastic P-wave speed.
+    return std::sqrt((K + 4. / 3. * mu) / rho);
+  }
+
+
+  template class VonMisesPlasticity<2>;
+  template class VonMisesPlasticity<3>;
+} // namespace gmpm

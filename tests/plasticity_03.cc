@@ -1,0 +1,83 @@
+// The rebounding grain of Section 8.3 (HMX, -100 m/s, impact stress
+// rho c v = 0.64 GPa) made of von Mises grains with sigma_y = 300 MPa,
+// to 1 us (one wall impact: the grain loses about 80 % of its energy to
+// plastic work and rebounds slowly), implicit (theta = 1/2, 2.5 dt_exp,
+// weighted Jacobi) and explicit (CFL 0.25). In both: the grain yields (plastic
+// dissipation > 0), the plastic dissipation of Eq. (83) never decreases
+// from one statistics row to the next, and no point's in-plane principal
+// stress difference exceeds 2/sqrt(3) sigma_y = 346.4 MPa (1 + 1e-9).
+// The grain rebounds (momentum_x changes sign). Implicit: every step
+// converges, and the energy ledger (85) with the plastic term closes in
+// every row, |E + dissipated - E^0| / E^0 < 5e-3 (measured 2.6e-3 during
+// the impact, 5.7e-4 at the end); without the plastic term it would miss
+// by the plastic dissipation, 0.81 E^0.
+
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include "grain_states.h"
+#include "implicit_scenes.h"
+#include "tests.h"
+
+namespace
+{
+  void
+  run(const std::string &integrator)
+  {
+    constexpr int     dim  = 2;
+    const std::string name = "plasticity_03_" + integrator;
+    write_implicit_rebounding_grain(name + ".prm",
+                                    name,
+                                    "set End time = 1e-6\nset Integrator = " +
+                                      integrator,
+                                    "",
+                                    "set Model = elastic plastic\n"
+                                    "set Yield stress = 300e6\n");
+    gmpm::parameters::RunParameters<dim> prm;
+    prm.read(name + ".prm");
+    gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
+    simulator.run();
+
+    const auto   rows     = read_statistics(name + "/statistics");
+    const double bound    = 2. / std::sqrt(3.) * 300e6;
+    bool         monotone = true, bounded = true;
+    double       max_balance = 0;
+    for (unsigned int r = 0; r < rows.size(); ++r)
+      {
+        max_balance = std::max(max_balance, std::abs(rows[r][23]));
+        bounded     = bounded && rows[r][31] <= bound * (1 + 1e-9);
+        if (r > 0)
+          monotone = monotone && rows[r][29] >= rows[r - 1][29];
+      }
+    const double plastic = rows.empty() ? 0 : rows.back()[29];
+    const double E0      = rows.empty() ? 1 : rows.front()[6];
+    deallog << integrator << ": wall impact, rebound: "
+            << check(wall_impacts(rows) >= 1 && !rows.empty() &&
+                     rows.front()[8] < 0 && rows.back()[8] > 0)
+            << std::endl;
+    deallog << integrator << ": plastic dissipation > 1e-3 E^0: "
+            << check(plastic > 1e-3 * E0)
+            << ", never decreases: " << check(monotone) << std::endl;
+    deallog << integrator
+            << ": sigma_1 - sigma_2 <= 2/sqrt(3) sigma_y: " << check(bounded)
+            << std::endl;
+    if (integrator == "implicit")
+      {
+        deallog << "implicit: every step converged: "
+                << check(all_steps_converged(rows, 1e-6)) << std::endl;
+        deallog << "implicit: ledger with plastic work closes to 5e-3: "
+                << check(max_balance < 5e-3)
+                << ", plastic dissipation / E^0 larger than that: "
+                << check(plastic / E0 > 5e-3) << std::endl;
+      }
+  }
+} // namespace
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit log(argc, argv);
+  run("implicit");
+  run("explicit");
+}
