@@ -20,7 +20,7 @@
 
 #include <map>
 
-#include "implicit_scenes.h"
+#include "scenes.h"
 #include "tests.h"
 
 using Positions = std::map<types::particle_index, Point<2>>;

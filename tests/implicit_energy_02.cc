@@ -8,7 +8,7 @@
 #include <gmpm/simulator/simulator.h>
 
 #include "grain_states.h"
-#include "implicit_scenes.h"
+#include "scenes.h"
 #include "tests.h"
 
 int

@@ -16,7 +16,7 @@
 #include <gmpm/simulator/simulator.h>
 
 #include "grain_states.h"
-#include "implicit_scenes.h"
+#include "scenes.h"
 #include "tests.h"
 
 namespace
@@ -24,15 +24,16 @@ namespace
   void
   run(const std::string &integrator)
   {
-    constexpr int     dim  = 2;
-    const std::string name = "plasticity_03_" + integrator;
-    write_implicit_rebounding_grain(name + ".prm",
-                                    name,
-                                    "set End time = 1e-6\nset Integrator = " +
-                                      integrator,
-                                    "",
-                                    "set Model = elastic plastic\n"
-                                    "set Yield stress = 300e6\n");
+    constexpr int     dim       = 2;
+    const std::string name      = "plasticity_03_" + integrator;
+    const std::string von_mises = "set Model = elastic plastic\n"
+                                  "set Yield stress = 300e6\n";
+    if (integrator == "implicit")
+      write_implicit_rebounding_grain(
+        name + ".prm", name, "set End time = 1e-6", "", von_mises);
+    else
+      write_rebounding_grain(
+        name + ".prm", name, "set End time = 1e-6", "", von_mises);
     gmpm::parameters::RunParameters<dim> prm;
     prm.read(name + ".prm");
     gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);

@@ -8,6 +8,7 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
+#include "scenes.h"
 #include "tests.h"
 
 int
@@ -15,35 +16,9 @@ main(int argc, char **argv)
 {
   MPILogInit    log(argc, argv);
   constexpr int dim = 2;
-  write_file("wall_rebound_01.prm", R"(
-subsection Geometry
-  set Upper corner = 1.38006e-4, 1.38006e-4
-  set Number of cells = 17, 17
-end
-subsection Materials
-  subsection Material 1
-    set Name = HMX
-    set Density = 1900
-    set Bulk modulus = 11.36e9
-    set Shear modulus = 7.48e9
-  end
-end
-subsection Grains
-  subsection Grain 1
-    set Center = 6.0885e-5, 6.9003e-5
-    set Radius = 3.6531e-5
-    set Material = HMX
-    set Velocity = -100, 0
-  end
-end
-subsection Time integration
-  set End time = 6e-7
-end
-subsection Output
-  set Directory = wall_rebound_01
-  set Progress interval = 0
-end
-)");
+  write_rebounding_grain("wall_rebound_01.prm",
+                         "wall_rebound_01",
+                         "  set End time = 6e-7");
   gmpm::parameters::RunParameters<dim> prm;
   prm.read("wall_rebound_01.prm");
   gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);

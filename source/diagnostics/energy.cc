@@ -34,11 +34,10 @@ namespace gmpm
         const MaterialModel<dim> &model = *materials[grain_material[grain]];
         sums[2] +=
           q[PP::volume] *
-          model.strain_energy_density(
-            PP::get_tensor(q.data(), PP::strain),
-            PP::get_tensor(q.data(), PP::stress),
-            make_array_view(q.begin() + PP::state,
-                            q.begin() + PP::state + model.n_state_variables()));
+          model.strain_energy_density(PP::get_tensor(q.data(), PP::strain),
+                                      PP::get_tensor(q.data(), PP::stress),
+                                      PP::get_state(q.data(),
+                                                    model.n_state_variables()));
         sums[3] += m;
         for (unsigned int d = 0; d < dim; ++d)
           sums[4 + d] += m * v[d];

@@ -42,7 +42,8 @@ namespace gmpm
     // Eq. (126); an unstressed body is one bright field.
     if (max_difference <= 0)
       return 1;
-    return std::cos(2 * M_PI * fringe_order * difference / max_difference);
+    return std::cos(2 * numbers::PI * fringe_order * difference /
+                    max_difference);
   }
 
 

@@ -8,9 +8,8 @@ namespace gmpm
   LinearElastic<dim>::LinearElastic(const double K,
                                     const double mu,
                                     const double rho)
-    : lambda(K - 2. / 3. * mu)
-    , mu(mu)
-    , rho(rho)
+    : MaterialModel<dim>(K, mu, rho)
+    , lambda(K - 2. / 3. * mu)
   {}
 
 
@@ -53,23 +52,6 @@ namespace gmpm
   {
     // Plane strain: e_zz = 0, so sigma_zz = lambda tr(e).
     return embed_in_3d<dim>(stress, lambda * trace(strain));
-  }
-
-
-  template <int dim>
-  double
-  LinearElastic<dim>::density() const
-  {
-    return rho;
-  }
-
-
-  template <int dim>
-  double
-  LinearElastic<dim>::wave_speed() const
-  {
-    // Eq. (121).
-    return std::sqrt((lambda + 2 * mu) / rho);
   }
 
 

@@ -2,8 +2,37 @@
 #include <gmpm/materials/material_model.h>
 #include <gmpm/materials/von_mises_plasticity.h>
 
+#include <cmath>
+
 namespace gmpm
 {
+  template <int dim>
+  MaterialModel<dim>::MaterialModel(const double K,
+                                    const double mu,
+                                    const double rho)
+    : K(K)
+    , mu(mu)
+    , rho(rho)
+  {}
+
+
+  template <int dim>
+  double
+  MaterialModel<dim>::density() const
+  {
+    return rho;
+  }
+
+
+  template <int dim>
+  double
+  MaterialModel<dim>::wave_speed() const
+  {
+    // Eq. (121): the P-wave speed.
+    return std::sqrt((K + 4. / 3. * mu) / rho);
+  }
+
+
   template <int dim>
   unsigned int
   MaterialModel<dim>::n_state_variables() const

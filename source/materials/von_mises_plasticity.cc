@@ -11,9 +11,7 @@ namespace gmpm
                                               const double sigma_y0,
                                               const double H,
                                               const double eta)
-    : K(K)
-    , mu(mu)
-    , rho(rho)
+    : MaterialModel<dim>(K, mu, rho)
     , sigma_y0(sigma_y0)
     , H(H)
     , eta(eta)
@@ -45,7 +43,7 @@ namespace gmpm
                                   const double                   theta,
                                   const ArrayView<double> &new_state) const
   {
-    const SymmetricTensor<2, 3> sigma0 = full_stress(de, stress, state);
+    const SymmetricTensor<2, 3> sigma0 = stress_3d(stress, state);
     const SymmetricTensor<2, 3> de_3   = embed_in_3d<dim>(de, 0.);
 
     // Elastic predictor, Eq. (40).
@@ -85,15 +83,24 @@ namespace gmpm
   template <int dim>
   double
   VonMisesPlasticity<dim>::strain_energy_density(
-    const SymmetricTensor<2, dim> &strain,
+    const SymmetricTensor<2, dim> &,
     const SymmetricTensor<2, dim> &stress,
     const ArrayView<const double> &state) const
   {
     // (1/2) sigma : T^-1 : sigma = (1/2) e_e : T : e_e, Eq. (78).
-    const SymmetricTensor<2, 3> sigma = full_stress(strain, stress, state);
+    const SymmetricTensor<2, 3> sigma = stress_3d(stress, state);
     const double                p     = trace(sigma);
     const SymmetricTensor<2, 3> s     = deviator(sigma);
     return p * p / (18 * K) + (s * s) / (4 * mu);
+  }
+
+
+  template <int dim>
+  SymmetricTensor<2, 3>
+  VonMisesPlasticity<dim>::stress_3d(const SymmetricTensor<2, dim> &stress,
+                                     const ArrayView<const double> &state) const
+  {
+    return embed_in_3d<dim>(stress, dim == 2 ? state[sigma_zz_entry] : 0.);
   }
 
 
@@ -104,7 +111,7 @@ namespace gmpm
     const SymmetricTensor<2, dim> &stress,
     const ArrayView<const double> &state) const
   {
-    return embed_in_3d<dim>(stress, dim == 2 ? state[sigma_zz_entry] : 0.);
+    return stress_3d(stress, state);
   }
 
 
@@ -114,23 +121,6 @@ namespace gmpm
     const ArrayView<const double> &state) const
   {
     return state[eps_p_entry];
-  }
-
-
-  template <int dim>
-  double
-  VonMisesPlasticity<dim>::density() const
-  {
-    return rho;
-  }
-
-
-  template <int dim>
-  double
-  VonMisesPlasticity<dim>::wave_speed() const
-  {
-    // Eq. (121): the elastic P-wave speed.
-    return std::sqrt((K + 4. / 3. * mu) / rho);
   }
 
 

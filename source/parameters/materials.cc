@@ -1,8 +1,6 @@
 #include <gmpm/parameters/materials.h>
 #include <gmpm/parameters/pattern_tools.h>
 
-#include <cmath>
-
 namespace gmpm
 {
   namespace parameters
@@ -148,13 +146,6 @@ namespace gmpm
                   prm.get("Viscosity"),
                   "the binder viscosity must be > 0 Pa s.");
         }
-    }
-
-
-    double
-    Material::wave_speed() const
-    {
-      return std::sqrt((bulk_modulus + 4. / 3. * shear_modulus) / density);
     }
 
 

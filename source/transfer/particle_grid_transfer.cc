@@ -189,9 +189,13 @@ namespace gmpm
     std::vector<double *>                   force(grains.size());
     std::vector<std::array<double *, dim>>  stress(grains.size());
     std::vector<const MaterialModel<dim> *> material(grains.size());
+    std::vector<unsigned int>               n_state(grains.size());
+    unsigned int                            max_state = 0;
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
         material[g]        = materials[grain_material[g]].get();
+        n_state[g]         = material[g]->n_state_variables();
+        max_state          = std::max(max_state, n_state[g]);
         velocity[g]        = field == GridVelocity::current ?
                                grains[g]->velocity().begin() :
                                grains[g]->new_velocity().begin();
@@ -207,26 +211,26 @@ namespace gmpm
           stress[g][0] = nullptr;
       }
 
-    InternalWork        work;
-    std::vector<double> new_state;
+    InternalWork work;
+    // The state at level 1 of one point; the points keep level 0 unless
+    // the step commits.
+    std::vector<double> new_state(max_state);
     for (PointCache &c : cache)
       {
         double                       *q = c.properties;
         const SymmetricTensor<2, dim> de =
           dt * strain_rate(c, velocity[c.grain]); // Eqs. (38), (46)
-        const double                  V0      = q[PP::volume];
-        const double                  V1      = V0 * (1. + trace(de)); // (39)
-        const SymmetricTensor<2, dim> sigma0  = PP::get_tensor(q, PP::stress);
-        const MaterialModel<dim>     &model   = *material[c.grain];
-        const unsigned int            n_state = model.n_state_variables();
-        new_state.resize(n_state);
+        const double                  V0     = q[PP::volume];
+        const double                  V1     = V0 * (1. + trace(de)); // (39)
+        const SymmetricTensor<2, dim> sigma0 = PP::get_tensor(q, PP::stress);
+        const ArrayView<double> state1(new_state.data(), n_state[c.grain]);
         const StressUpdate<dim> update =
-          model.update(sigma0,
-                       make_array_view(q + PP::state, q + PP::state + n_state),
-                       de,
-                       dt,
-                       theta,
-                       make_array_view(new_state)); // (40)
+          material[c.grain]->update(sigma0,
+                                    PP::get_state(q, n_state[c.grain]),
+                                    de,
+                                    dt,
+                                    theta,
+                                    state1); // (40)
         const SymmetricTensor<2, dim> &sigma1  = update.stress;
         const bool                     centred = theta < 1;
         const double V = centred ? theta * V1 + (1 - theta) * V0 : V1;
@@ -237,7 +241,7 @@ namespace gmpm
             q[PP::volume] = V1;
             PP::set_tensor(q, PP::stress, sigma1);
             PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
-            std::copy(new_state.begin(), new_state.end(), q + PP::state);
+            std::copy(state1.begin(), state1.end(), q + PP::state);
             work.elastic_stress_work += V * update.elastic_stress_work;
             work.plastic_dissipation += V * update.plastic_work;
           }

@@ -36,16 +36,10 @@ namespace gmpm
                 const SymmetricTensor<2, dim> &stress,
                 const ArrayView<const double> &state) const override;
 
-    double
-    density() const override;
-
-    double
-    wave_speed() const override;
-
   private:
+    /** Lame constant lambda = K - 2 mu / 3 (Pa). */
     const double lambda;
-    const double mu;
-    const double rho;
+    using MaterialModel<dim>::mu;
   };
 } // namespace gmpm
 

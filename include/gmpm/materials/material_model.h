@@ -32,18 +32,25 @@ namespace gmpm
   };
 
   /**
-   * A constitutive model: the stress update sigma^1 = sigma^0 + T : de of
-   * Eqs. (2), (40), (45) for a strain increment de, with whatever plastic
-   * correction the model makes (5)-(6). A model keeps the state it needs
-   * beyond stress and strain (e.g. the equivalent plastic strain) in
-   * n_state_variables() numbers per material point; an elastic model keeps
-   * none. The update is a pure function of its arguments, so trial states
-   * can be evaluated without committing anything.
+   * A constitutive model of an isotropic grain material: the stress update
+   * sigma^1 = sigma^0 + T : de of Eqs. (2), (40), (45) for a strain
+   * increment de, with whatever plastic correction the model makes
+   * (5)-(6). A model keeps the state it needs beyond stress and strain
+   * (e.g. the equivalent plastic strain) in n_state_variables() numbers per
+   * material point; an elastic model keeps none. The update is a pure
+   * function of its arguments, so trial states can be evaluated without
+   * committing anything.
    */
   template <int dim>
   class MaterialModel
   {
   public:
+    /**
+     * Elasticity T from the bulk modulus @p K (Pa) and shear modulus @p mu
+     * (Pa); mass density @p rho (kg/m^3).
+     */
+    MaterialModel(const double K, const double mu, const double rho);
+
     virtual ~MaterialModel() = default;
 
     /** Numbers of internal state each material point of this model keeps. */
@@ -87,12 +94,18 @@ namespace gmpm
     equivalent_plastic_strain(const ArrayView<const double> &state) const;
 
     /** Mass density (kg/m^3). */
-    virtual double
-    density() const = 0;
+    double
+    density() const;
 
-    /** Largest wave speed s (m/s), Eq. (121). */
-    virtual double
-    wave_speed() const = 0;
+    /** Largest wave speed s = sqrt((K + 4/3 mu) / rho) (m/s), Eq. (121). */
+    double
+    wave_speed() const;
+
+  protected:
+    /** Bulk modulus K, shear modulus mu (Pa), density rho (kg/m^3). */
+    const double K;
+    const double mu;
+    const double rho;
   };
 
   /** The model a material's parameters ask for. */
@@ -105,7 +118,7 @@ namespace gmpm
   SymmetricTensor<2, 3>
   embed_in_3d(const SymmetricTensor<2, dim> &t, const double t_zz);
 
-  /** The in-plane (x-y) part of a 3D tensor. */
+  /** The dim x dim part of a 3D tensor: in 2D its in-plane (x-y) part. */
   template <int dim>
   SymmetricTensor<2, dim>
   in_plane_part(const SymmetricTensor<2, 3> &t);

@@ -64,12 +64,6 @@ namespace gmpm
     equivalent_plastic_strain(
       const ArrayView<const double> &state) const override;
 
-    double
-    density() const override;
-
-    double
-    wave_speed() const override;
-
     /** Yield stress sigma_y(eps_p) (Pa). */
     double
     yield_stress(const double eps_p) const;
@@ -79,9 +73,13 @@ namespace gmpm
     static constexpr unsigned int eps_p_entry    = 0;
     static constexpr unsigned int sigma_zz_entry = 1;
 
-    const double K;
-    const double mu;
-    const double rho;
+    /** The 3D stress: @p stress with sigma_zz from @p state in 2D. */
+    SymmetricTensor<2, 3>
+    stress_3d(const SymmetricTensor<2, dim> &stress,
+              const ArrayView<const double> &state) const;
+
+    using MaterialModel<dim>::K;
+    using MaterialModel<dim>::mu;
     const double sigma_y0;
     const double H;
     const double eta;

@@ -46,10 +46,6 @@ namespace gmpm
       /** @p path names the subsection in error messages. */
       void
       parse_parameters(ParameterHandler &prm, const std::string &path);
-
-      /** P-wave speed s = sqrt((K + 4/3 mu)/rho), Eq. (121) (m/s). */
-      double
-      wave_speed() const;
     };
 
     /** Subsection "Materials": a list of named materials. */

@@ -1,6 +1,7 @@
 #ifndef gmpm_particles_point_properties_h
 #define gmpm_particles_point_properties_h
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
@@ -63,6 +64,10 @@ namespace gmpm
     set_tensor(double                        *properties,
                const unsigned int             offset,
                const SymmetricTensor<2, dim> &t);
+
+    /** The first @p n_state material state variables of a point. */
+    static ArrayView<const double>
+    get_state(const double *properties, const unsigned int n_state);
   };
 
 
@@ -107,6 +112,15 @@ namespace gmpm
   {
     for (unsigned int k = 0; k < n_sym; ++k)
       properties[offset + k] = t.access_raw_entry(k);
+  }
+
+
+  template <int dim>
+  inline ArrayView<const double>
+  PointProperties<dim>::get_state(const double      *properties,
+                                  const unsigned int n_state)
+  {
+    return make_array_view(properties + state, properties + state + n_state);
   }
 } // namespace gmpm
 

@@ -1,7 +1,7 @@
-#ifndef gmpm_tests_implicit_scenes_h
-#define gmpm_tests_implicit_scenes_h
+#ifndef gmpm_tests_scenes_h
+#define gmpm_tests_scenes_h
 
-// Scenes for the tests of the implicit theta scheme.
+// Scenes shared by several tests.
 
 #include <string>
 #include <vector>
@@ -11,17 +11,16 @@
 /**
  * Write the rebounding grain of Section 8.3 (as prm/rebounding_grain.prm:
  * HMX disk of radius 4.5 dx at -100 m/s between rigid walls on 17 x 17
- * cells) to @p name, with the implicit solver of Table III but the
- * weighted Jacobi preconditioner, output to @p directory and the extra
- * entries @p time_integration, @p implicit_solver and @p material in those
- * subsections.
+ * cells) to @p name, output to @p directory, with the extra entries
+ * @p time_integration and @p material in those subsections and the extra
+ * subsections @p subsections.
  */
 inline void
-write_implicit_rebounding_grain(const std::string &name,
-                                const std::string &directory,
-                                const std::string &time_integration,
-                                const std::string &implicit_solver,
-                                const std::string &material = "")
+write_rebounding_grain(const std::string &name,
+                       const std::string &directory,
+                       const std::string &time_integration,
+                       const std::string &subsections = "",
+                       const std::string &material    = "")
 {
   write_file(name,
              R"(
@@ -47,22 +46,39 @@ subsection Grains
   end
 end
 subsection Time integration
-  set Integrator = implicit
 )" + time_integration +
                R"(
 end
-subsection Implicit solver
-  set Characteristic velocity = 100
-  set Preconditioner = weighted Jacobi
-)" + implicit_solver +
+)" + subsections +
                R"(
-end
 subsection Output
   set Directory = )" +
                directory + R"(
   set Progress interval = 0
 end
 )");
+}
+
+/**
+ * The rebounding grain with the implicit solver of Table III but the
+ * weighted Jacobi preconditioner, and the extra entries
+ * @p implicit_solver in that subsection.
+ */
+inline void
+write_implicit_rebounding_grain(const std::string &name,
+                                const std::string &directory,
+                                const std::string &time_integration,
+                                const std::string &implicit_solver,
+                                const std::string &material = "")
+{
+  write_rebounding_grain(name,
+                         directory,
+                         "  set Integrator = implicit\n" + time_integration,
+                         "subsection Implicit solver\n"
+                         "  set Characteristic velocity = 100\n"
+                         "  set Preconditioner = weighted Jacobi\n" +
+                           implicit_solver + "\nend",
+                         material);
 }
 
 /**
