@@ -24,10 +24,6 @@
 #include <gmpm/solvers/nonlinear_system.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
 
-#include <deal.II/fe/fe_nothing.h>
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_system.h>
-
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
@@ -131,13 +127,10 @@ end
   gmpm::parameters::RunParameters<dim> prm;
   prm.read("theta_residual_01.prm");
 
-  gmpm::BackgroundGrid<dim> grid(prm.geometry,
+  gmpm::BackgroundGrid<dim>                              grid(prm.geometry,
                                  MPI_COMM_WORLD,
                                  prm.boundary.periodic_directions());
-  gmpm::GridNodes<dim>      grid_nodes(grid);
-  hp::FECollection<dim>     fe;
-  fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
-  fe.push_back(FE_Nothing<dim>(dim));
+  gmpm::GridNodes<dim>                                   grid_nodes(grid);
   std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
   for (const auto &m : prm.materials.materials)
     materials.push_back(gmpm::create_material_model<dim>(m));
@@ -145,18 +138,16 @@ end
   points.seed(prm.grains, prm.materials, prm.grain_material);
   std::vector<std::unique_ptr<gmpm::GrainField<dim>>> grains;
   for (unsigned int g = 0; g < 2; ++g)
-    grains.push_back(std::make_unique<gmpm::GrainField<dim>>(
-      grid, fe, grid_nodes, prm.boundary));
-  gmpm::ParticleGridTransfer<dim> transfer(grid,
-                                           points,
-                                           materials,
-                                           prm.grain_material);
-  gmpm::PrescribedMotion<dim>     prescribed(prm.grains);
-  gmpm::GrainContact<dim>         contact(grid_nodes,
+    grains.push_back(
+      std::make_unique<gmpm::GrainField<dim>>(grid, grid_nodes, prm.boundary));
+  gmpm::ParticleGridTransfer<dim> transfer(
+    grid, grid_nodes, points, materials, prm.grain_material);
+  gmpm::PrescribedMotion<dim> prescribed(prm.grains);
+  gmpm::GrainContact<dim>     contact(grid_nodes,
                                   prm.contact,
                                   prm.grain_material,
                                   prescribed);
-  gmpm::Walls<dim>                walls(prm.boundary);
+  gmpm::Walls<dim>            walls(prm.boundary);
   transfer.locate(grains);
   transfer.particles_to_grid(grains, true);
 

@@ -12,10 +12,6 @@
 #include <gmpm/particles/material_points.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
 
-#include <deal.II/fe/fe_nothing.h>
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_system.h>
-
 #include <random>
 
 #include "tests.h"
@@ -60,9 +56,6 @@ end
 
   gmpm::BackgroundGrid<dim> grid(prm.geometry, comm);
   gmpm::GridNodes<dim>      nodes(grid);
-  hp::FECollection<dim>     fe;
-  fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
-  fe.push_back(FE_Nothing<dim>(dim));
   std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
   materials.push_back(
     gmpm::create_material_model<dim>(prm.materials.materials[0]));
@@ -71,7 +64,7 @@ end
   std::vector<std::unique_ptr<gmpm::GrainField<dim>>> grains;
   for (unsigned int g = 0; g < 2; ++g)
     grains.push_back(
-      std::make_unique<gmpm::GrainField<dim>>(grid, fe, nodes, prm.boundary));
+      std::make_unique<gmpm::GrainField<dim>>(grid, nodes, prm.boundary));
 
   // Random velocities, a function of the particle position only, so the
   // result is the same on any number of ranks.
@@ -86,10 +79,8 @@ end
         q[PP::velocity + d] = uniform(rng);
     }
 
-  gmpm::ParticleGridTransfer<dim> transfer(grid,
-                                           points,
-                                           materials,
-                                           prm.grain_material);
+  gmpm::ParticleGridTransfer<dim> transfer(
+    grid, nodes, points, materials, prm.grain_material);
   transfer.locate(grains);
   transfer.particles_to_grid(grains, true);
 

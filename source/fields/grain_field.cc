@@ -1,52 +1,105 @@
 #include <gmpm/fields/grain_field.h>
 
-#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/base/mpi.h>
 
 #include <algorithm>
+#include <map>
+#include <memory>
 
 namespace gmpm
 {
   template <int dim>
   GrainField<dim>::GrainField(const BackgroundGrid<dim>       &grid,
-                              const hp::FECollection<dim>     &fe_collection,
                               const GridNodes<dim>            &grid_nodes,
                               const parameters::Boundary<dim> &boundary,
                               const bool                       with_stress)
     : grid(grid)
-    , fe_collection(fe_collection)
     , grid_nodes(grid_nodes)
     , boundary(boundary)
-    , dof_handler(grid.triangulation())
-    , cell_block(grid.triangulation().n_active_cells(), invalid)
     , nodal_stress(with_stress ? dim : 0)
+    , n_global_dofs(0)
     , rebuild_count(0)
   {}
 
 
   template <int dim>
   void
-  GrainField<dim>::rebuild(const std::vector<bool> &occupied)
+  GrainField<dim>::rebuild(const std::vector<unsigned int> &cells,
+                           std::vector<unsigned int>       &grid_to_grain)
   {
     ++rebuild_count;
-    const auto &fe = fe_collection[0];
+    const MPI_Comm     comm    = grid.triangulation().get_communicator();
+    const unsigned int my_rank = Utilities::MPI::this_mpi_process(comm);
 
-    std::fill(cell_block.begin(), cell_block.end(), invalid);
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
+    // The footprint's grid nodes, split by the grid's ownership; each node
+    // is marked in grid_to_grain when first seen.
+    std::vector<unsigned int> owned_nodes, ghost_nodes;
+    for (const unsigned int cell : cells)
+      for (unsigned int k = 0; k < n_nodes; ++k)
         {
-          bool near = false;
-          for (const unsigned int c :
-               grid.vertex_neighbourhood(cell->active_cell_index()))
-            near = near || occupied[c];
-          cell->set_active_fe_index(near ? 0 : 1);
+          const unsigned int node = grid_nodes.cell_nodes(cell)[k];
+          if (grid_to_grain[node * dim] != invalid)
+            continue;
+          grid_to_grain[node * dim] = 0;
+          (grid_nodes.node_owner(node) == my_rank ? owned_nodes : ghost_nodes)
+            .push_back(node);
         }
-    dof_handler.distribute_dofs(fe_collection);
+    std::sort(owned_nodes.begin(), owned_nodes.end());
 
-    const IndexSet &owned = dof_handler.locally_owned_dofs();
-    IndexSet        relevant;
-    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-    const MPI_Comm comm = grid.triangulation().get_communicator();
-    nodal_mass.reinit(owned, relevant, comm);
+    const std::vector<types::global_dof_index> owned_per_rank =
+      Utilities::MPI::all_gather(comm,
+                                 types::global_dof_index(owned_nodes.size() *
+                                                         dim));
+    types::global_dof_index offset = 0;
+    for (unsigned int rank = 0; rank < my_rank; ++rank)
+      offset += owned_per_rank[rank];
+    n_global_dofs = 0;
+    for (const types::global_dof_index n : owned_per_rank)
+      n_global_dofs += n;
+    for (unsigned int j = 0; j < owned_nodes.size(); ++j)
+      grid_to_grain[owned_nodes[j] * dim] = j * dim;
+
+    // Global indices of the ghost nodes, from their owners.
+    std::vector<std::pair<types::global_dof_index, unsigned int>> ghosts;
+    if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      {
+        std::map<unsigned int, std::vector<types::global_dof_index>> requests;
+        std::map<unsigned int, std::vector<unsigned int>> requested_nodes;
+        for (const unsigned int node : ghost_nodes)
+          {
+            const unsigned int owner = grid_nodes.node_owner(node);
+            requests[owner].push_back(grid_nodes.node_global_index(node));
+            requested_nodes[owner].push_back(node);
+          }
+        std::map<unsigned int, std::vector<types::global_dof_index>> answers;
+        for (const auto &[rank, global_nodes] :
+             Utilities::MPI::some_to_some(comm, requests))
+          for (const types::global_dof_index global_node : global_nodes)
+            {
+              const unsigned int node =
+                grid_nodes.partitioner().global_to_local(global_node * dim) /
+                dim;
+              Assert(grid_nodes.node_owner(node) == my_rank &&
+                       grid_to_grain[node * dim] != invalid,
+                     ExcInternalError());
+              answers[rank].push_back(offset + grid_to_grain[node * dim]);
+            }
+        for (const auto &[rank, global_dofs] :
+             Utilities::MPI::some_to_some(comm, answers))
+          for (unsigned int q = 0; q < global_dofs.size(); ++q)
+            ghosts.emplace_back(global_dofs[q], requested_nodes[rank][q]);
+        std::sort(ghosts.begin(), ghosts.end());
+      }
+
+    IndexSet owned(n_global_dofs), ghost_dofs(n_global_dofs);
+    owned.add_range(offset, offset + owned_nodes.size() * dim);
+    for (const auto &[global, node] : ghosts)
+      ghost_dofs.add_range(global, global + dim);
+    const auto partitioner =
+      std::make_shared<const Utilities::MPI::Partitioner>(owned,
+                                                          ghost_dofs,
+                                                          comm);
+    nodal_mass.reinit(partitioner);
     nodal_momentum.reinit(nodal_mass, true);
     nodal_force.reinit(nodal_mass, true);
     nodal_velocity.reinit(nodal_mass, true);
@@ -56,87 +109,52 @@ namespace gmpm
     nodal_new_velocity.reinit(nodal_mass, true);
     for (Vector &row : nodal_stress)
       row.reinit(nodal_mass, true);
-    const Utilities::MPI::Partitioner &partitioner =
-      *nodal_mass.get_partitioner();
-    periodic_nodes.reinit(grid, dof_handler, partitioner);
 
-    const Utilities::MPI::Partitioner &grid_partitioner =
-      grid_nodes.partitioner();
-
-    cell_dof_table.clear();
-    walls.clear();
-    grid_index.assign(partitioner.locally_owned_size() +
-                        partitioner.n_ghost_indices(),
-                      invalid);
-    colour.assign(grid_index.size(), 0);
-    std::vector<types::global_dof_index> dofs(dofs_per_cell);
-    std::vector<types::global_dof_index> grid_dofs(dofs_per_cell);
-    unsigned int                         n_blocks = 0;
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      if ((cell->is_locally_owned() || cell->is_ghost()) &&
-          cell->active_fe_index() == 0)
+    // Local node j (owned nodes, then ghosts in the partitioner's order)
+    // holds the local DoFs j * dim + c.
+    std::vector<unsigned int> nodes = owned_nodes;
+    for (const auto &[global, node] : ghosts)
+      nodes.push_back(node);
+    grid_index.resize(nodes.size() * dim);
+    colour.resize(nodes.size() * dim);
+    for (unsigned int j = 0; j < nodes.size(); ++j)
+      for (unsigned int c = 0; c < dim; ++c)
         {
-          cell->get_dof_indices(dofs);
-          const typename DoFHandler<dim>::active_cell_iterator grid_cell(
-            &grid.triangulation(),
-            cell->level(),
-            cell->index(),
-            &grid_nodes.dof_handler());
-          grid_cell->get_dof_indices(grid_dofs);
-          for (unsigned int i = 0; i < dofs_per_cell; ++i)
-            {
-              const unsigned int local = partitioner.global_to_local(dofs[i]);
-              grid_index[local] =
-                grid_partitioner.global_to_local(grid_dofs[i]);
-              const auto [c, k] = fe.system_to_component_index(i);
-              colour[local]     = grid.node_colour(cell->vertex(k)) * dim + c;
-            }
-          if (cell->is_ghost())
-            continue;
+          grid_index[j * dim + c]           = nodes[j] * dim + c;
+          grid_to_grain[nodes[j] * dim + c] = j * dim + c;
+          colour[j * dim + c] = grid_nodes.node_colour(nodes[j]) * dim + c;
+        }
 
-          cell_block[cell->active_cell_index()] = n_blocks++;
+    footprint_cells.clear();
+    cell_dof_table.clear();
+    for (const unsigned int cell : cells)
+      if (grid.is_locally_owned(cell))
+        {
+          footprint_cells.push_back(cell);
           for (unsigned int k = 0; k < n_nodes; ++k)
             for (unsigned int c = 0; c < dim; ++c)
-              {
-                const unsigned int i = fe.component_to_system_index(c, k);
-                // Vertex DoFs are numbered node by node, so the component
-                // of a DoF is its index modulo dim (used by integrators).
-                Assert(dofs[i] % dim == c, ExcInternalError());
-                cell_dof_table.push_back(partitioner.global_to_local(dofs[i]));
-              }
-
-          for (const unsigned int f : cell->face_indices())
-            if (cell->at_boundary(f))
-              {
-                const unsigned int side = cell->face(f)->boundary_id();
-                if (boundary.sides[side] == parameters::BoundaryType::open ||
-                    boundary.sides[side] == parameters::BoundaryType::periodic)
-                  continue;
-                for (unsigned int v = 0;
-                     v < GeometryInfo<dim>::vertices_per_face;
-                     ++v)
-                  {
-                    const unsigned int k =
-                      GeometryInfo<dim>::face_to_cell_vertices(f, v);
-                    const unsigned int i =
-                      fe.component_to_system_index(side / 2, k);
-                    if (owned.is_element(dofs[i]))
-                      walls.push_back(
-                        {partitioner.global_to_local(dofs[i]), side});
-                  }
-              }
+              cell_dof_table.push_back(
+                grid_to_grain[grid_nodes.cell_nodes(cell)[k] * dim + c]);
         }
-    std::sort(walls.begin(),
-              walls.end(),
-              [](const WallDof &a, const WallDof &b) {
-                return a.dof < b.dof || (a.dof == b.dof && a.side < b.side);
-              });
-    walls.erase(std::unique(walls.begin(),
-                            walls.end(),
-                            [](const WallDof &a, const WallDof &b) {
-                              return a.dof == b.dof && a.side == b.side;
-                            }),
-                walls.end());
+
+    // A wall acts on the normal component of the owned nodes on its side;
+    // the list is sorted by DoF, then side.
+    walls.clear();
+    for (unsigned int j = 0; j < owned_nodes.size(); ++j)
+      for (unsigned int side = 0; side < 2 * dim; ++side)
+        if ((grid_nodes.node_sides(owned_nodes[j]) & (1u << side)) != 0 &&
+            boundary.sides[side] != parameters::BoundaryType::open &&
+            boundary.sides[side] != parameters::BoundaryType::periodic)
+          walls.push_back({j * dim + side / 2, side});
+
+    periodic_nodes.reinit(grid_nodes.periodic(),
+                          grid_index,
+                          grid_to_grain,
+                          *partitioner);
+
+    for (const unsigned int node : nodes)
+      for (unsigned int c = 0; c < dim; ++c)
+        grid_to_grain[node * dim + c] = invalid;
   }
 
 
@@ -343,7 +361,7 @@ namespace gmpm
   types::global_dof_index
   GrainField<dim>::n_dofs() const
   {
-    return dof_handler.n_dofs();
+    return n_global_dofs;
   }
 
 

@@ -49,6 +49,102 @@ namespace gmpm
     volume.compress(VectorOperation::add);
     periodic_nodes.reinit(grid, dofs, *volume.get_partitioner());
     periodic_nodes.fold(volume);
+
+    const Utilities::MPI::Partitioner &nodes = partitioner();
+    const unsigned int                 n_local =
+      (nodes.locally_owned_size() + nodes.n_ghost_indices()) / dim;
+    constexpr unsigned int n_vertices = GeometryInfo<dim>::vertices_per_cell;
+    cell_node_table.assign(grid.triangulation().n_active_cells() * n_vertices,
+                           numbers::invalid_unsigned_int);
+    colour.assign(n_local, 0);
+    sides.assign(n_local, 0);
+    owner.assign(n_local, nodes.this_mpi_process());
+    unsigned int ghost = nodes.locally_owned_size() / dim;
+    for (const auto &[rank, n_ghost_dofs] : nodes.ghost_targets())
+      for (unsigned int j = 0; j < n_ghost_dofs / dim; ++j)
+        owner[ghost++] = rank;
+
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (!cell->is_artificial())
+        {
+          cell->get_dof_indices(dof_indices);
+          unsigned int *cell_node =
+            cell_node_table.data() + cell->active_cell_index() * n_vertices;
+          for (unsigned int k = 0; k < n_vertices; ++k)
+            {
+              const unsigned int local = nodes.global_to_local(
+                dof_indices[finite_element.component_to_system_index(0, k)]);
+              // The dim DoFs of a vertex are consecutive, owned ones and
+              // ghosts alike (ghosts are sorted by global index).
+              Assert(local % dim == 0, ExcInternalError());
+              cell_node[k]         = local / dim;
+              colour[cell_node[k]] = grid.node_colour(cell->vertex(k));
+            }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->at_boundary(f))
+              for (unsigned int v = 0; v < GeometryInfo<dim>::vertices_per_face;
+                   ++v)
+                sides[cell_node[GeometryInfo<dim>::face_to_cell_vertices(f,
+                                                                         v)]] |=
+                  1u << cell->face(f)->boundary_id();
+        }
+  }
+
+
+  template <int dim>
+  const unsigned int *
+  GridNodes<dim>::cell_nodes(const unsigned int active_cell_index) const
+  {
+    return cell_node_table.data() +
+           active_cell_index * GeometryInfo<dim>::vertices_per_cell;
+  }
+
+
+  template <int dim>
+  unsigned int
+  GridNodes<dim>::n_local_nodes() const
+  {
+    return colour.size();
+  }
+
+
+  template <int dim>
+  unsigned int
+  GridNodes<dim>::node_colour(const unsigned int node) const
+  {
+    return colour[node];
+  }
+
+
+  template <int dim>
+  unsigned int
+  GridNodes<dim>::node_sides(const unsigned int node) const
+  {
+    return sides[node];
+  }
+
+
+  template <int dim>
+  unsigned int
+  GridNodes<dim>::node_owner(const unsigned int node) const
+  {
+    return owner[node];
+  }
+
+
+  template <int dim>
+  types::global_dof_index
+  GridNodes<dim>::node_global_index(const unsigned int node) const
+  {
+    return partitioner().local_to_global(node * dim) / dim;
+  }
+
+
+  template <int dim>
+  const PeriodicNodes<dim> &
+  GridNodes<dim>::periodic() const
+  {
+    return periodic_nodes;
   }
 
 

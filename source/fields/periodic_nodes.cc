@@ -78,6 +78,39 @@ namespace gmpm
 
   template <int dim>
   void
+  PeriodicNodes<dim>::reinit(const PeriodicNodes<dim>          &whole_grid,
+                             const std::vector<unsigned int>   &to_grid,
+                             const std::vector<unsigned int>   &from_grid,
+                             const Utilities::MPI::Partitioner &partitioner)
+  {
+    directions = whole_grid.directions;
+    pairs.assign(directions.size(), {});
+    if (directions.empty())
+      return;
+    scratch.reinit(partitioner.locally_owned_range(),
+                   partitioner.ghost_indices(),
+                   partitioner.get_mpi_communicator());
+    for (unsigned int r = 0; r < directions.size(); ++r)
+      {
+        const auto &grid_pairs = whole_grid.pairs[r];
+        for (unsigned int i = 0; i < partitioner.locally_owned_size(); ++i)
+          {
+            const auto grid_pair =
+              std::lower_bound(grid_pairs.begin(),
+                               grid_pairs.end(),
+                               std::make_pair(to_grid[i], 0u));
+            if (grid_pair == grid_pairs.end() || grid_pair->first != to_grid[i])
+              continue;
+            const unsigned int lower = from_grid[grid_pair->second];
+            if (lower != numbers::invalid_unsigned_int)
+              pairs[r].emplace_back(i, lower);
+          }
+      }
+  }
+
+
+  template <int dim>
+  void
   PeriodicNodes<dim>::fold(Vector &v) const
   {
     for (const auto &direction_pairs : pairs)

@@ -18,8 +18,8 @@ namespace gmpm
     , h(geometry.cell_size())
     , lower(geometry.lower_corner)
     , upper(geometry.upper_corner)
-    , n_cells(geometry.n_cells)
     , periodic(periodic)
+    , n_cells(geometry.n_cells)
   {
     unsigned int n_refinements = 0;
     while (true)
@@ -77,8 +77,10 @@ namespace gmpm
               cell->active_cell_index());
       }
     neighbourhood_start.assign(1, 0);
+    locally_owned.assign(cells.size(), false);
     for (const auto &cell : cells)
       {
+        locally_owned[cell->active_cell_index()] = cell->is_locally_owned();
         std::vector<unsigned int> near;
         if (!cell->is_artificial())
           for (const unsigned int v : cell->vertex_indices())
@@ -102,6 +104,15 @@ namespace gmpm
                              neighbourhood_start[active_cell_index],
                            neighbourhood.data() +
                              neighbourhood_start[active_cell_index + 1]);
+  }
+
+
+  template <int dim>
+  bool
+  BackgroundGrid<dim>::is_locally_owned(
+    const unsigned int active_cell_index) const
+  {
+    return locally_owned[active_cell_index];
   }
 
 

@@ -8,10 +8,6 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <deal.II/fe/fe_nothing.h>
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_system.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -158,7 +154,7 @@ namespace gmpm
     , grid_nodes(grid)
     , materials(create_materials<dim>(parameters.materials))
     , points(grid, n_state_variables(materials))
-    , transfer(grid, points, materials, parameters.grain_material)
+    , transfer(grid, grid_nodes, points, materials, parameters.grain_material)
     , prescribed_motion(parameters.grains)
     , contact(parameters.grains.grains.size() > 1 ?
                 std::make_unique<GrainContact<dim>>(grid_nodes,
@@ -185,11 +181,9 @@ namespace gmpm
                                                            prescribed_motion,
                                                            prm.time.gravity,
                                                            timer);
-    grain_fe.push_back(FESystem<dim>(FE_Q<dim>(1), dim));
-    grain_fe.push_back(FE_Nothing<dim>(dim));
     for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
       grains.push_back(std::make_unique<GrainField<dim>>(
-        grid, grain_fe, grid_nodes, prm.boundary, prm.contact.bonding()));
+        grid, grid_nodes, prm.boundary, prm.contact.bonding()));
 
     points.seed(prm.grains, prm.materials, prm.grain_material);
 

@@ -15,10 +15,12 @@ namespace gmpm
   template <int dim>
   ParticleGridTransfer<dim>::ParticleGridTransfer(
     const BackgroundGrid<dim>                              &grid,
+    const GridNodes<dim>                                   &grid_nodes,
     MaterialPoints<dim>                                    &points,
     const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
     const std::vector<unsigned int>                        &grain_material)
     : grid(grid)
+    , grid_nodes(grid_nodes)
     , points(points)
     , materials(materials)
     , grain_material(grain_material)
@@ -53,7 +55,14 @@ namespace gmpm
         for (unsigned int k = 0; k < n_nodes; ++k)
           for (unsigned int d = 0; d < dim; ++d)
             c.shape_grad[k][d] *= inverse_h[d];
-        if (!grains[c.grain]->covers(c.cell))
+        // Points of a cell come one after the other: look the footprint
+        // up once per cell and grain.
+        if (j > 0 && c.cell == cache[j - 1].cell &&
+            c.grain == cache[j - 1].grain)
+          c.dofs = cache[j - 1].dofs;
+        else
+          c.dofs = grains[c.grain]->cell_dofs(c.cell);
+        if (c.dofs == nullptr)
           rebuild[c.grain] = true;
       }
 
@@ -73,11 +82,11 @@ namespace gmpm
         for (const PointCache &c : cache)
           if (rebuild[c.grain])
             occupied[c.grain].push_back(c.cell);
-        rebuild_footprints(grid, grains, rebuild, occupied);
+        rebuild_footprints(grid, grid_nodes, grains, rebuild, occupied);
+        for (PointCache &c : cache)
+          if (rebuild[c.grain])
+            c.dofs = grains[c.grain]->cell_dofs(c.cell);
       }
-
-    for (PointCache &c : cache)
-      c.dofs = grains[c.grain]->cell_dofs(c.cell);
   }
 
 

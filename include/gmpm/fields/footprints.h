@@ -12,14 +12,18 @@ namespace gmpm
   /**
    * Rebuild the footprints of the grains g with @p rebuild[g] (the same on
    * every rank): @p occupied_cells[g] lists the locally owned active cells
-   * holding a point of grain g. Occupancy is sent to the ghost cells of
-   * neighbouring ranks so that the one-cell halo crosses rank boundaries.
+   * holding a point of grain g (repeats allowed). Occupancy is sent to the
+   * ghost cells of neighbouring ranks so that the one-cell halo crosses
+   * rank boundaries, and the footprint is sent to the ghost cells so that
+   * every rank knows the footprint around its nodes. Work is proportional
+   * to the footprints (plus one pass over the ghost layer in parallel).
    * Collective.
    */
   template <int dim>
   void
   rebuild_footprints(
     const BackgroundGrid<dim>                     &grid,
+    const GridNodes<dim>                          &grid_nodes,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     const std::vector<bool>                       &rebuild,
     const std::vector<std::vector<unsigned int>>  &occupied_cells);

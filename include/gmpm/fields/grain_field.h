@@ -8,12 +8,9 @@
 
 #include <deal.II/base/geometry_info.h>
 
-#include <deal.II/dofs/dof_handler.h>
-
-#include <deal.II/hp/fe_collection.h>
-
 #include <deal.II/lac/la_parallel_vector.h>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -24,13 +21,18 @@ namespace gmpm
   /**
    * The nodal fields of one grain g (Sections 2 and 3.4: each grain has its
    * own velocity field): lumped mass m_gi (37), momentum m_gi v_gi and
-   * internal force, on a DoFHandler of its own with FE_Q(1)^dim on the
-   * grain's footprint and FE_Nothing elsewhere, so DoFs exist only where the
-   * grain is.
+   * internal force on the nodes of the grain's footprint only, so DoFs
+   * exist only where the grain is.
    *
-   * The footprint is the set of locally owned cells that share a vertex
-   * with a cell holding a point of the grain (one cell of halo). It is
-   * rebuilt only when a point enters a cell outside it.
+   * The footprint is the set of cells that share a vertex with a cell
+   * holding a point of the grain (one cell of halo). It is rebuilt only
+   * when a point enters a cell outside it. The grain's DoFs are the
+   * restriction of the grid-wide FE_Q(1)^dim DoFHandler (GridNodes) to the
+   * footprint's nodes, renumbered contiguously per rank: a rebuild costs
+   * work and memory proportional to the footprint, not to the grid (a
+   * DoFHandler of its own on the whole triangulation would visit every
+   * cell of the grid at each rebuild of each grain). A node is owned by
+   * the rank that owns it in the grid numbering.
    *
    * Vector entries are addressed by local index (owned entries first, then
    * ghosts); cell_dofs() gives, for a footprint cell, the local index of
@@ -54,29 +56,34 @@ namespace gmpm
       unsigned int side;
     };
 
-    /**
-     * @p fe_collection holds FE_Q(1)^dim (index 0) and FE_Nothing (1);
-     * @p with_stress allocates the nodal stress used by bonds.
-     */
+    /** @p with_stress allocates the nodal stress used by bonds. */
     GrainField(const BackgroundGrid<dim>       &grid,
-               const hp::FECollection<dim>     &fe_collection,
                const GridNodes<dim>            &grid_nodes,
                const parameters::Boundary<dim> &boundary,
                const bool                       with_stress = false);
 
-    /** Whether the locally owned cell @p cell is in the footprint. */
+    /**
+     * Whether the locally owned cell @p active_cell_index is in the
+     * footprint.
+     */
     bool
     covers(const unsigned int active_cell_index) const;
 
     /**
-     * Rebuild the footprint from @p occupied (one flag per active cell,
-     * valid on locally owned and ghost cells), then DoFs, vectors, cell
-     * tables and wall DoFs. Collective.
+     * Rebuild DoFs, vectors, cell tables and wall DoFs for the footprint
+     * @p cells: the sorted active cell indices of its locally owned and
+     * ghost cells (a ghost cell as its owner sees it). @p grid_to_grain is
+     * scratch with one entry per grid-local DoF, all
+     * numbers::invalid_unsigned_int on entry and on return. Collective.
      */
     void
-    rebuild(const std::vector<bool> &occupied);
+    rebuild(const std::vector<unsigned int> &cells,
+            std::vector<unsigned int>       &grid_to_grain);
 
-    /** Local indices of the DoFs of a footprint cell (node-major). */
+    /**
+     * Local indices of the DoFs of a locally owned footprint cell
+     * (node-major), or nullptr if the cell is not in the footprint.
+     */
     const unsigned int *
     cell_dofs(const unsigned int active_cell_index) const;
 
@@ -187,13 +194,12 @@ namespace gmpm
       std::numeric_limits<unsigned int>::max();
 
     const BackgroundGrid<dim>       &grid;
-    const hp::FECollection<dim>     &fe_collection;
     const GridNodes<dim>            &grid_nodes;
     const parameters::Boundary<dim> &boundary;
-    DoFHandler<dim>                  dof_handler;
 
-    /** Per active cell: block in cell_dof_table, or invalid. */
-    std::vector<unsigned int> cell_block;
+    /** Sorted locally owned footprint cells; block b of cell_dof_table
+     *  belongs to footprint_cells[b]. */
+    std::vector<unsigned int> footprint_cells;
     std::vector<unsigned int> cell_dof_table;
     std::vector<WallDof>      walls;
     std::vector<unsigned int> grid_index;
@@ -209,25 +215,31 @@ namespace gmpm
     Vector nodal_new_momentum;
     Vector nodal_new_velocity;
     /** Empty unless constructed with_stress. */
-    std::vector<Vector> nodal_stress;
-    unsigned int        rebuild_count;
+    std::vector<Vector>     nodal_stress;
+    types::global_dof_index n_global_dofs;
+    unsigned int            rebuild_count;
   };
-
-
-  template <int dim>
-  inline bool
-  GrainField<dim>::covers(const unsigned int active_cell_index) const
-  {
-    return cell_block[active_cell_index] != invalid;
-  }
 
 
   template <int dim>
   inline const unsigned int *
   GrainField<dim>::cell_dofs(const unsigned int active_cell_index) const
   {
+    const auto cell = std::lower_bound(footprint_cells.begin(),
+                                       footprint_cells.end(),
+                                       active_cell_index);
+    if (cell == footprint_cells.end() || *cell != active_cell_index)
+      return nullptr;
     return cell_dof_table.data() +
-           cell_block[active_cell_index] * dofs_per_cell;
+           (cell - footprint_cells.begin()) * dofs_per_cell;
+  }
+
+
+  template <int dim>
+  inline bool
+  GrainField<dim>::covers(const unsigned int active_cell_index) const
+  {
+    return cell_dofs(active_cell_index) != nullptr;
   }
 } // namespace gmpm
 

@@ -51,6 +51,38 @@ namespace gmpm
     const Utilities::MPI::Partitioner &
     partitioner() const;
 
+    /**
+     * Grid-local node indices of the vertices of the locally owned or ghost
+     * cell @p active_cell_index, in vertex order. A local node n holds the
+     * local DoFs n * dim + c, c = 0..dim-1.
+     */
+    const unsigned int *
+    cell_nodes(const unsigned int active_cell_index) const;
+
+    /** Owned and ghost nodes; owned ones come first. */
+    unsigned int
+    n_local_nodes() const;
+
+    /** Probing colour (BackgroundGrid::node_colour()) of a local node. */
+    unsigned int
+    node_colour(const unsigned int node) const;
+
+    /** Bit s is set if the local node lies on side s of the domain. */
+    unsigned int
+    node_sides(const unsigned int node) const;
+
+    /** The rank that owns a local node. */
+    unsigned int
+    node_owner(const unsigned int node) const;
+
+    /** Global index of a local node (its global DoF of component 0 / dim). */
+    types::global_dof_index
+    node_global_index(const unsigned int node) const;
+
+    /** The periodic (image, lower node) pairs of the grid's DoFs. */
+    const PeriodicNodes<dim> &
+    periodic() const;
+
     /** Sum mass and momentum of @p grains into the grid fields. */
     void
     sum_grains(const std::vector<std::unique_ptr<GrainField<dim>>> &grains);
@@ -77,6 +109,11 @@ namespace gmpm
     Vector             total_momentum;
     Vector             volume;
     PeriodicNodes<dim> periodic_nodes;
+
+    std::vector<unsigned int> cell_node_table;
+    std::vector<unsigned int> colour;
+    std::vector<unsigned int> sides;
+    std::vector<unsigned int> owner;
   };
 } // namespace gmpm
 

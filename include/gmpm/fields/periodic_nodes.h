@@ -21,10 +21,10 @@ namespace gmpm
    * contact or wall correction); unfold() copies a nodal velocity back to
    * the images, which the particles next to the upper side read.
    *
-   * Works on the vertex DoFs of a vector-valued Q1 DoFHandler (FE index 0
-   * cells of an hp footprint); an image whose partner cell is outside the
-   * footprint carries nothing and is skipped. Directions are folded one
-   * after the other, so corner nodes of two periodic directions end on the
+   * Works on the vertex DoFs of a vector-valued Q1 DoFHandler, or on a
+   * subset of them (a grain's footprint); an image whose lower node is
+   * outside the subset carries nothing and is skipped. Directions are folded
+   * one after the other, so corner nodes of two periodic directions end on the
    * lowest corner.
    */
   template <int dim>
@@ -37,6 +37,20 @@ namespace gmpm
     void
     reinit(const BackgroundGrid<dim>         &grid,
            const DoFHandler<dim>             &dof_handler,
+           const Utilities::MPI::Partitioner &partitioner);
+
+    /**
+     * The pairs of @p whole_grid (reinit() on the grid-wide DoFHandler)
+     * whose image and lower node are both DoFs of a subset of the grid
+     * nodes, in the local numbering of @p partitioner: @p to_grid maps
+     * local DoFs to the grid's local DoFs, @p from_grid maps back
+     * (numbers::invalid_unsigned_int for grid DoFs outside the subset).
+     * Images must be locally owned in both numberings.
+     */
+    void
+    reinit(const PeriodicNodes<dim>          &whole_grid,
+           const std::vector<unsigned int>   &to_grid,
+           const std::vector<unsigned int>   &from_grid,
            const Utilities::MPI::Partitioner &partitioner);
 
     /** @p v holds summed owned entries; on return also up-to-date ghosts.

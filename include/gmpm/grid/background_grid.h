@@ -79,6 +79,10 @@ namespace gmpm
     ArrayView<const unsigned int>
     vertex_neighbourhood(const unsigned int active_cell_index) const;
 
+    /** Whether the cell @p active_cell_index is owned by this rank. */
+    bool
+    is_locally_owned(const unsigned int active_cell_index) const;
+
     /**
      * Probing colour of the grid node at @p vertex: nodes of one colour
      * are at least three nodes apart in every direction, also across
@@ -109,6 +113,7 @@ namespace gmpm
     /** Compressed rows of vertex_neighbourhood(). */
     std::vector<unsigned int> neighbourhood_start;
     std::vector<unsigned int> neighbourhood;
+    std::vector<bool>         locally_owned;
   };
 } // namespace gmpm
 

@@ -19,8 +19,6 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
-#include <deal.II/hp/fe_collection.h>
-
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -114,7 +112,6 @@ namespace gmpm
 
     BackgroundGrid<dim>                              grid;
     GridNodes<dim>                                   grid_nodes;
-    hp::FECollection<dim>                            grain_fe;
     std::vector<std::unique_ptr<MaterialModel<dim>>> materials;
     MaterialPoints<dim>                              points;
     std::vector<std::unique_ptr<GrainField<dim>>>    grains;

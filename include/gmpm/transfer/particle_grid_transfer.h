@@ -34,6 +34,7 @@ namespace gmpm
      */
     ParticleGridTransfer(
       const BackgroundGrid<dim>                              &grid,
+      const GridNodes<dim>                                   &grid_nodes,
       MaterialPoints<dim>                                    &points,
       const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
       const std::vector<unsigned int>                        &grain_material);
@@ -138,6 +139,7 @@ namespace gmpm
     strain_rate(const PointCache &c, const double *v) const;
 
     const BackgroundGrid<dim>                              &grid;
+    const GridNodes<dim>                                   &grid_nodes;
     MaterialPoints<dim>                                    &points;
     const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials;
     const std::vector<unsigned int>                        &grain_material;
