@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 namespace gmpm
 {
@@ -41,6 +42,7 @@ namespace gmpm
     solvers::SolveReport                totals;
     std::vector<double>                 x;
     unsigned int                        halvings = 0;
+    std::vector<std::string>            halving_reasons;
     std::unique_ptr<ThetaResidual<dim>> residual;
     for (;; ++halvings, dt /= 2)
       {
@@ -94,6 +96,7 @@ namespace gmpm
                        "time step factor'.";
             AssertThrow(false, ExcMessage(message.str()));
           }
+        halving_reasons.push_back(attempt.failure);
       }
 
     ++steps_since_probing;
@@ -108,6 +111,7 @@ namespace gmpm
     report.lumped_mass_dissipation = energy.lumped_mass_decrement;
     report.solver                  = totals;
     report.halvings                = halvings;
+    report.halving_reasons         = std::move(halving_reasons);
     return report;
   }
 

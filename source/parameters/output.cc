@@ -52,7 +52,9 @@ namespace gmpm
                           "5",
                           Patterns::Double(0),
                           "Wall-clock seconds between progress lines on the "
-                          "terminal; 0 prints none.");
+                          "terminal; 0 prints none. When not 0, implicit "
+                          "runs also print every halving of dt with the "
+                          "reason.");
       }
       prm.leave_subsection();
     }

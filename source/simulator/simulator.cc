@@ -455,6 +455,13 @@ namespace gmpm
       TimerOutput::Scope t(timer, "time step");
       report = integrator->step(time, dt, grains);
     }
+    if (prm.output.progress_interval > 0)
+      for (unsigned int h = 0; h < report.halving_reasons.size(); ++h)
+        pcout << "step " << step + 1 << "  t = " << std::setprecision(4) << time
+              << " s: dt halved to "
+              << std::ldexp(report.dt,
+                            int(report.halving_reasons.size() - h) - 1)
+              << " s: " << report.halving_reasons[h] << std::endl;
     dt = report.dt;
     // After halvings dt grows back by at most a factor 2 per step.
     time_step_limit = 2 * (report.halvings > 0 ? dt : time_step_limit);

@@ -6,6 +6,7 @@
 #include <gmpm/solvers/newton_krylov.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace gmpm
@@ -31,6 +32,8 @@ namespace gmpm
     solvers::SolveReport solver;
     /** Times dt was halved in this step (Section 8.2). */
     unsigned int halvings = 0;
+    /** Why each halving was needed: the failure of the attempt before it. */
+    std::vector<std::string> halving_reasons;
   };
 
 
