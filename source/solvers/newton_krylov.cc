@@ -22,6 +22,8 @@
 #include <Teuchos_RCP.hpp>
 #include <cmath>
 #include <exception>
+#include <iomanip>
+#include <sstream>
 
 namespace gmpm
 {
@@ -461,11 +463,15 @@ namespace gmpm
                          status == NOX::StatusTest::Converged &&
                          std::isfinite(report.relative_residual);
       if (!report.converged && report.failure.empty())
-        report.failure = "Newton did not reach ||F|| / F_scale < " +
-                         std::to_string(parameters.tolerance) + " in " +
-                         std::to_string(report.newton_iterations) +
-                         " iterations (||F|| / F_scale = " +
-                         std::to_string(report.relative_residual) + ")";
+        {
+          std::ostringstream message;
+          message << std::setprecision(2)
+                  << "Newton did not reach ||F|| / F_scale < "
+                  << parameters.tolerance << " in " << report.newton_iterations
+                  << " iterations (||F|| / F_scale = "
+                  << report.relative_residual << ")";
+          report.failure = message.str();
+        }
       const Epetra_Vector &solution_x =
         dynamic_cast<const NOX::Epetra::Vector &>(solution.getX())
           .getEpetraVector();
