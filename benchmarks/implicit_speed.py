@@ -6,7 +6,8 @@ leapfrog on larger scenes, one rank.
 
 block: benchmarks/settling_block.prm (40 000 points, 0.04 s). Runs the
 explicit scheme at alpha = 0.25 (dt_exp) and 1.0, the implicit scheme
-(theta = 1/2, weighted Jacobi) at dt = 25, 50 and 100 dt_exp, and a
+(theta = 1/2, weighted Jacobi) at dt = 2.5, 5, 10, 25, 50 and 100 dt_exp,
+and a
 reference: explicit at alpha = 0.1. Accuracy: the vertical momentum history
 p_y(t) (the block's sag velocity) against the reference, interpolated
 linearly in time: max_t |p_y - p_ref| / max_t |p_ref|. Speed: wall time of
@@ -82,11 +83,11 @@ def block(gmpm, work):
     reference = run(gmpm, work, "reference", "settling_block.prm", {"CFL number": "0.1"}, "")
     p_max = max(abs(r[9]) for r in reference["rows"])
     runs = [("explicit alpha=0.25", {}, ""), ("explicit alpha=1.0", {"CFL number": "1.0"}, "")]
-    for k in (25, 50, 100):
-        runs.append(("implicit dt=%d dt_exp" % k, {"Maximum time step factor": str(k)}, IMPLICIT))
+    for k in (2.5, 5, 10, 25, 50, 100):
+        runs.append(("implicit dt=%g dt_exp" % k, {"Maximum time step factor": str(k)}, IMPLICIT))
     baseline = None
-    for label, replace, extra in runs:
-        r = run(gmpm, work, label.split()[0] + str(len(label)), "settling_block.prm", replace, extra)
+    for index, (label, replace, extra) in enumerate(runs):
+        r = run(gmpm, work, "run%d" % index, "settling_block.prm", replace, extra)
         error = max(abs(row[9] - interpolate(reference["rows"], row[1], 9)) for row in r["rows"]) / p_max
         baseline = baseline or r["seconds"]
         print_run(label, r, "%10.2e %9.2f" % (error, baseline / r["seconds"]))
