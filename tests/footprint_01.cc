@@ -172,14 +172,12 @@ end
   gmpm::parameters::RunParameters<dim> prm;
   prm.read("footprint_01.prm");
 
-  gmpm::BackgroundGrid<dim>                              grid(prm.geometry,
+  gmpm::BackgroundGrid<dim> grid(prm.geometry,
                                  comm,
                                  prm.boundary.periodic_directions());
-  gmpm::GridNodes<dim>                                   nodes(grid);
-  std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
-  materials.push_back(
-    gmpm::create_material_model<dim>(prm.materials.materials[0]));
-  gmpm::MaterialPoints<dim> points(grid, materials[0]->n_state_variables());
+  gmpm::GridNodes<dim>      nodes(grid);
+  const auto materials = gmpm::create_material_models<dim>(prm.materials);
+  gmpm::MaterialPoints<dim> points(grid, gmpm::n_state_variables(materials));
   points.seed(prm.grains, prm.materials, prm.grain_material);
   Grains grains;
   for (unsigned int g = 0; g < 2; ++g)

@@ -127,14 +127,12 @@ end
   gmpm::parameters::RunParameters<dim> prm;
   prm.read("theta_residual_01.prm");
 
-  gmpm::BackgroundGrid<dim>                              grid(prm.geometry,
+  gmpm::BackgroundGrid<dim> grid(prm.geometry,
                                  MPI_COMM_WORLD,
                                  prm.boundary.periodic_directions());
-  gmpm::GridNodes<dim>                                   grid_nodes(grid);
-  std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
-  for (const auto &m : prm.materials.materials)
-    materials.push_back(gmpm::create_material_model<dim>(m));
-  gmpm::MaterialPoints<dim> points(grid, materials[0]->n_state_variables());
+  gmpm::GridNodes<dim>      grid_nodes(grid);
+  const auto materials = gmpm::create_material_models<dim>(prm.materials);
+  gmpm::MaterialPoints<dim> points(grid, gmpm::n_state_variables(materials));
   points.seed(prm.grains, prm.materials, prm.grain_material);
   std::vector<std::unique_ptr<gmpm::GrainField<dim>>> grains;
   for (unsigned int g = 0; g < 2; ++g)

@@ -37,14 +37,13 @@ namespace gmpm
                            const double dt_requested,
                            Grains      &grains)
   {
-    const double                        theta = parameters.theta;
-    double                              dt    = dt_requested;
-    solvers::SolveReport                totals;
-    std::vector<double>                 x;
-    unsigned int                        halvings = 0;
-    std::vector<std::string>            halving_reasons;
-    std::unique_ptr<ThetaResidual<dim>> residual;
-    for (;; ++halvings, dt /= 2)
+    const double                           theta = parameters.theta;
+    double                                 dt    = dt_requested;
+    solvers::SolveReport                   totals;
+    std::vector<double>                    x;
+    std::vector<StepReport::FailedAttempt> failed_attempts;
+    std::unique_ptr<ThetaResidual<dim>>    residual;
+    for (;; dt /= 2)
       {
         TimerOutput::Scope t(timer, "implicit solve");
         walls.set_time(time + theta * dt);
@@ -83,12 +82,12 @@ namespace gmpm
             totals.converged = true;
             break;
           }
-        if (halvings == parameters.max_halvings)
+        if (failed_attempts.size() == parameters.max_halvings)
           {
             std::ostringstream message;
             message << "The implicit step from t = " << time
                     << " s did not converge with dt = " << dt << " s after "
-                    << halvings
+                    << failed_attempts.size()
                     << " halvings ('Implicit solver/Maximum halvings'): "
                     << attempt.failure
                     << ". Raise 'Implicit solver/Maximum Newton iterations' "
@@ -96,7 +95,7 @@ namespace gmpm
                        "time step factor'.";
             AssertThrow(false, ExcMessage(message.str()));
           }
-        halving_reasons.push_back(attempt.failure);
+        failed_attempts.push_back({dt, attempt.failure});
       }
 
     ++steps_since_probing;
@@ -110,8 +109,7 @@ namespace gmpm
       (theta - 0.5) * (energy.grid_velocity_change + report.theta_dissipation);
     report.lumped_mass_dissipation = energy.lumped_mass_decrement;
     report.solver                  = totals;
-    report.halvings                = halvings;
-    report.halving_reasons         = std::move(halving_reasons);
+    report.failed_attempts         = std::move(failed_attempts);
     return report;
   }
 

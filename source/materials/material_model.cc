@@ -2,6 +2,7 @@
 #include <gmpm/materials/material_model.h>
 #include <gmpm/materials/von_mises_plasticity.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gmpm
@@ -76,6 +77,29 @@ namespace gmpm
 
 
   template <int dim>
+  std::vector<std::unique_ptr<MaterialModel<dim>>>
+  create_material_models(const parameters::Materials &materials)
+  {
+    std::vector<std::unique_ptr<MaterialModel<dim>>> models;
+    for (const auto &m : materials.materials)
+      models.push_back(create_material_model<dim>(m));
+    return models;
+  }
+
+
+  template <int dim>
+  unsigned int
+  n_state_variables(
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
+  {
+    unsigned int n = 0;
+    for (const auto &m : materials)
+      n = std::max(n, m->n_state_variables());
+    return n;
+  }
+
+
+  template <int dim>
   SymmetricTensor<2, 3>
   embed_in_3d(const SymmetricTensor<2, dim> &t, const double t_zz)
   {
@@ -107,6 +131,14 @@ namespace gmpm
   create_material_model<2>(const parameters::Material &);
   template std::unique_ptr<MaterialModel<3>>
   create_material_model<3>(const parameters::Material &);
+  template std::vector<std::unique_ptr<MaterialModel<2>>>
+  create_material_models<2>(const parameters::Materials &);
+  template std::vector<std::unique_ptr<MaterialModel<3>>>
+  create_material_models<3>(const parameters::Materials &);
+  template unsigned int
+  n_state_variables<2>(const std::vector<std::unique_ptr<MaterialModel<2>>> &);
+  template unsigned int
+  n_state_variables<3>(const std::vector<std::unique_ptr<MaterialModel<3>>> &);
   template SymmetricTensor<2, 3>
   embed_in_3d<2>(const SymmetricTensor<2, 2> &, const double);
   template SymmetricTensor<2, 3>

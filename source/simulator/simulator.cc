@@ -18,30 +18,6 @@ namespace gmpm
 {
   namespace
   {
-    template <int dim>
-    std::vector<std::unique_ptr<MaterialModel<dim>>>
-    create_materials(const parameters::Materials &materials)
-    {
-      std::vector<std::unique_ptr<MaterialModel<dim>>> models;
-      for (const auto &m : materials.materials)
-        models.push_back(create_material_model<dim>(m));
-      return models;
-    }
-
-
-    /** State variables per point: the most any material needs. */
-    template <int dim>
-    unsigned int
-    n_state_variables(
-      const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
-    {
-      unsigned int n = 0;
-      for (const auto &m : materials)
-        n = std::max(n, m->n_state_variables());
-      return n;
-    }
-
-
     std::vector<StatisticsFile::Column>
     statistics_columns(const unsigned int dim)
     {
@@ -152,7 +128,7 @@ namespace gmpm
            communicator,
            parameters.boundary.periodic_directions())
     , grid_nodes(grid)
-    , materials(create_materials<dim>(parameters.materials))
+    , materials(create_material_models<dim>(parameters.materials))
     , points(grid, n_state_variables(materials))
     , transfer(grid, grid_nodes, points, materials, parameters.grain_material)
     , prescribed_motion(parameters.grains)
@@ -289,7 +265,7 @@ namespace gmpm
     row.push_back(report.solver.linear_iterations);
     row.push_back(report.solver.residual_evaluations);
     row.push_back(report.solver.relative_residual);
-    row.push_back(report.halvings);
+    row.push_back(report.failed_attempts.size());
     row.push_back(plastic_dissipation);
     const StressHistogram stress = stress_histogram();
     row.push_back(stress.mean());
@@ -456,22 +432,21 @@ namespace gmpm
       report = integrator->step(time, dt, grains);
     }
     if (prm.output.progress_interval > 0)
-      for (unsigned int h = 0; h < report.halving_reasons.size(); ++h)
+      for (const auto &failed : report.failed_attempts)
         pcout << "step " << step + 1 << "  t = " << std::setprecision(4) << time
-              << " s: dt halved to "
-              << std::ldexp(report.dt,
-                            int(report.halving_reasons.size() - h) - 1)
-              << " s: " << report.halving_reasons[h] << std::endl;
+              << " s: dt halved to " << failed.dt / 2 << " s: " << failed.reason
+              << std::endl;
     dt = report.dt;
     // After halvings dt grows back by at most a factor 2 per step.
-    time_step_limit = 2 * (report.halvings > 0 ? dt : time_step_limit);
+    time_step_limit =
+      2 * (report.failed_attempts.empty() ? time_step_limit : dt);
     accumulated_theta_dissipation += report.theta_dissipation;
     accumulated_lumped_mass_dissipation += report.lumped_mass_dissipation;
     accumulated_plastic_dissipation += report.plastic_dissipation;
     summary.newton_iterations += report.solver.newton_iterations;
     summary.linear_iterations += report.solver.linear_iterations;
     summary.residual_evaluations += report.solver.residual_evaluations;
-    summary.halvings += report.halvings;
+    summary.halvings += report.failed_attempts.size();
     accumulated_contact.normal_work +=
       report.grain_contact.normal_work + report.walls.normal_work;
     accumulated_contact.friction_work +=

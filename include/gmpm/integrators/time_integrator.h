@@ -30,10 +30,16 @@ namespace gmpm
     double plastic_dissipation = 0;
     /** Newton-Krylov totals over all attempts (implicit only). */
     solvers::SolveReport solver;
-    /** Times dt was halved in this step (Section 8.2). */
-    unsigned int halvings = 0;
-    /** Why each halving was needed: the failure of the attempt before it. */
-    std::vector<std::string> halving_reasons;
+    /** An attempt whose failure halved dt (Section 8.2). */
+    struct FailedAttempt
+    {
+      /** The attempt's time step (s). */
+      double dt;
+      /** Why Newton failed. */
+      std::string reason;
+    };
+    /** The attempts of this step that failed, in order: one per halving. */
+    std::vector<FailedAttempt> failed_attempts;
   };
 
 

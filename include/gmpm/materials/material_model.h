@@ -7,6 +7,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <memory>
+#include <vector>
 
 namespace gmpm
 {
@@ -112,6 +113,17 @@ namespace gmpm
   template <int dim>
   std::unique_ptr<MaterialModel<dim>>
   create_material_model(const parameters::Material &material);
+
+  /** The models of all materials, in the order of the parameters. */
+  template <int dim>
+  std::vector<std::unique_ptr<MaterialModel<dim>>>
+  create_material_models(const parameters::Materials &materials);
+
+  /** State variables per point of a run: the most any material needs. */
+  template <int dim>
+  unsigned int
+  n_state_variables(
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials);
 
   /** A 2D (x-y) tensor as the in-plane part of a 3D one; 3D unchanged. */
   template <int dim>
