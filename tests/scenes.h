@@ -3,10 +3,53 @@
 
 // Scenes shared by several tests.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "tests.h"
+
+/**
+ * A "Materials" subsection with one linear elastic material @p name of
+ * density 1000 kg/m^3, Young's modulus @p youngs_modulus (Pa) and Poisson's
+ * ratio 0.3.
+ */
+inline std::string
+elastic_material(const std::string &name, const std::string &youngs_modulus)
+{
+  return R"(
+subsection Materials
+  subsection Material 1
+    set Name = )" +
+         name + R"(
+    set Density = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus = )" +
+         youngs_modulus + R"(
+    set Poisson's ratio = 0.3
+  end
+end
+)";
+}
+
+
+/**
+ * An "Output" subsection writing to @p directory without progress lines,
+ * with the extra entries @p extra.
+ */
+inline std::string
+output_section(const std::string &directory, const std::string &extra = "")
+{
+  return R"(
+subsection Output
+  set Directory = )" +
+         directory + R"(
+  set Progress interval = 0
+)" + extra +
+         R"(end
+)";
+}
+
 
 /**
  * Write the rebounding grain of Section 8.3 (as prm/rebounding_grain.prm:
@@ -140,6 +183,79 @@ subsection Output
   set Progress interval = 0
 end
 )");
+}
+
+/**
+ * An elastic box (0.5 m x 0.5 m, E = 1 MPa, nu = 0.3, rho = 1000 kg/m^3,
+ * cells of 0.025 m, 2 x 2 points per cell) resting on the bottom wall of a
+ * 1 m x 0.75 m box, released at rest under gravity 9.81 m/s^2 tilted by
+ * atan(@p tan_alpha) (an incline along +x), wall friction @p mu, for 1 s;
+ * with @p stack two boxes of 0.5 m x 0.25 m, one on the other. Written to
+ * @p name + ".prm", output to @p name, grain statistics on; @p extra are
+ * further entries of "Time integration".
+ */
+inline void
+write_resting_box(const std::string &name,
+                  const std::string &integrator,
+                  const double       tan_alpha,
+                  const double       mu,
+                  const bool         stack,
+                  const std::string &extra = "")
+{
+  const double      g      = 9.81;
+  const double      alpha  = std::atan(tan_alpha);
+  const std::string box    = R"(
+    set Shape = box
+    set Material = box)";
+  const std::string grains = stack ? R"(
+  set Number of grains = 2
+  subsection Grain 1)" + box +
+                                       R"(
+    set Lower corner = 0.25, 0
+    set Upper corner = 0.75, 0.25
+  end
+  subsection Grain 2)" + box + R"(
+    set Lower corner = 0.25, 0.25
+    set Upper corner = 0.75, 0.5
+  end)" :
+                                     R"(
+  subsection Grain 1)" + box +
+                                       R"(
+    set Lower corner = 0.25, 0
+    set Upper corner = 0.75, 0.5
+  end)";
+  write_file(name + ".prm",
+             R"(
+subsection Geometry
+  set Upper corner = 1.0, 0.75
+  set Number of cells = 40, 30
+end
+)" + elastic_material("box", "1e6") +
+               R"(
+subsection Grains
+  set Points per cell = 2)" +
+               grains + R"(
+end
+subsection Time integration
+  set Integrator = )" +
+               integrator + R"(
+  set End time = 1
+  set Gravity = )" +
+               std::to_string(g * std::sin(alpha)) + ", " +
+               std::to_string(-g * std::cos(alpha)) + "\n" + extra + R"(
+end
+subsection Implicit solver
+  set Characteristic velocity = 0.01
+  set Maximum time step factor = 10
+  set Maximum Newton iterations = 10
+  set Maximum linear iterations = 10
+end
+subsection Boundary
+  set Bottom = wall
+  set Wall friction coefficient = )" +
+               std::to_string(mu) + R"(
+end
+)" + output_section(name, "  set Write grain statistics = true\n"));
 }
 
 /**

@@ -155,7 +155,7 @@ end
                                     &contact,
                                     walls,
                                     prescribed,
-                                    prm.time.gravity,
+                                    gmpm::BodyForce<dim>(prm.time),
                                     grid.n_node_colours(),
                                     grains,
                                     dt,

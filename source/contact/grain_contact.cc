@@ -162,7 +162,8 @@ namespace gmpm
             const Tensor<1, dim> n_g = against / length;
             const Tensor<1, dim> q   = l.p - l.m * v_cm; // m_g (v~_g - v~)
             const double         q_n = n_g * q;
-            if (decide(bonded_to_node(grains, begin, end, k, n_g)))
+            if (decide(bonded_to_node(
+                  grains, begin, end, k, n_g, evaluation != Evaluation::start)))
               {
                 // A bond prevents all relative motion.
                 corrected = true;
@@ -266,7 +267,8 @@ namespace gmpm
                                     const unsigned int    begin,
                                     const unsigned int    end,
                                     const unsigned int    k,
-                                    const Tensor<1, dim> &normal)
+                                    const Tensor<1, dim> &normal,
+                                    const bool            check_strength)
   {
     if (bonds.empty())
       return false;
@@ -278,6 +280,8 @@ namespace gmpm
             bonds.count({std::min(e.grain, other.grain),
                          std::max(e.grain, other.grain)}) == 0)
           continue;
+        if (!check_strength)
+          return true;
         // Eq. (12): the grain's normal traction n.sigma_g.n at the node.
         const GrainField<dim> &grain    = *grains[e.grain];
         double                 traction = 0;

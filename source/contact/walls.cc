@@ -53,8 +53,18 @@ namespace gmpm
         Tensor<1, dim> p;
         for (unsigned int d = 0; d < dim; ++d)
           p[d] = momentum.local_element(first + d);
-        const Tensor<1, dim> q   = p - m * velocity[wall.side]; // m (v_g - v_w)
-        const double         q_n = n * q;
+        const Tensor<1, dim> q = p - m * velocity[wall.side]; // m (v_g - v_w)
+        if (boundary.sides[wall.side] == parameters::BoundaryType::clamped)
+          {
+            // No slip: the node takes the wall's velocity.
+            const Tensor<1, dim> p_new = p - q;
+            for (unsigned int d = 0; d < dim; ++d)
+              momentum.local_element(first + d) = p_new[d];
+            ++ledger.n_contact_nodes;
+            ledger.normal_work -= (p_new * q) / m;
+            continue;
+          }
+        const double q_n = n * q;
         if (!decide(q_n > 0)) // Eq. (49)
           continue;
         const double friction = boundary.wall_friction;

@@ -5,17 +5,19 @@ namespace gmpm
 {
   template <int dim>
   ExplicitLeapfrog<dim>::ExplicitLeapfrog(
-    ParticleGridTransfer<dim> &transfer,
-    GrainContact<dim>         *contact,
-    Walls<dim>                &walls,
-    PrescribedMotion<dim>     &prescribed_motion,
-    const Tensor<1, dim>      &gravity,
-    TimerOutput               &timer)
+    ParticleGridTransfer<dim>               &transfer,
+    GrainContact<dim>                       *contact,
+    Walls<dim>                              &walls,
+    PrescribedMotion<dim>                   &prescribed_motion,
+    const BodyForce<dim>                    &body_force,
+    const parameters::ExplicitStressVelocity stress_velocity,
+    TimerOutput                             &timer)
     : transfer(transfer)
     , contact(contact)
     , walls(walls)
     , prescribed_motion(prescribed_motion)
-    , gravity(gravity)
+    , body_force(body_force)
+    , stress_velocity(stress_velocity)
     , timer(timer)
   {}
 
@@ -26,27 +28,57 @@ namespace gmpm
                               const double dt,
                               Grains      &grains)
   {
+    using Evaluation = typename GrainContact<dim>::Evaluation;
+    // Eq. (47) advances from a v^0 that meets the contact and wall
+    // conditions at t^n, as v^1 of the previous step did; the lumped-mass
+    // transfer (36)-(37) does not keep them, so they are imposed on v^0
+    // (Eqs. (49)-(55) with f = 0) before v^0 sets the strain increment
+    // (46). The points still take v^1 - v^0 of the unconstrained v^0 (43),
+    // so they receive every correction of the step.
+    // With 'transferred' (Eq. (46) read literally) v^0 is used as it is.
+    walls.set_time(time);
+    prescribed_motion.set_time(time);
+    StepReport start;
+    if (stress_velocity == parameters::ExplicitStressVelocity::constrained)
+      start = corrected_trial_momentum(0.,
+                                       body_force,
+                                       grains,
+                                       contact,
+                                       walls,
+                                       prescribed_motion,
+                                       Evaluation::start,
+                                       nullptr,
+                                       &timer);
+    else
+      for (auto &grain : grains)
+        grain->new_momentum() = grain->momentum();
+    for (auto &grain : grains)
+      {
+        grain->new_momentum().update_ghost_values();
+        grain->velocity_from_momentum(grain->new_momentum(),
+                                      grain->new_velocity());
+      }
+
     walls.set_time(time + dt);
     prescribed_motion.set_time(time + dt);
     const double plastic_dissipation =
       transfer
-        .internal_force(dt,
-                        1.,
-                        ParticleGridTransfer<dim>::GridVelocity::current,
-                        true,
-                        grains)
+        .internal_force(
+          dt, 1., ParticleGridTransfer<dim>::GridVelocity::trial, true, grains)
         .plastic_dissipation;
 
-    StepReport report =
-      corrected_trial_momentum(dt,
-                               gravity,
-                               grains,
-                               contact,
-                               walls,
-                               prescribed_motion,
-                               GrainContact<dim>::Evaluation::final,
-                               nullptr,
-                               &timer);
+    StepReport report = corrected_trial_momentum(dt,
+                                                 body_force,
+                                                 grains,
+                                                 contact,
+                                                 walls,
+                                                 prescribed_motion,
+                                                 Evaluation::final,
+                                                 nullptr,
+                                                 &timer,
+                                                 true);
+    report.grain_contact.add_work(start.grain_contact);
+    report.walls.add_work(start.walls);
     report.dt                  = dt;
     report.plastic_dissipation = plastic_dissipation;
     for (auto &grain : grains)

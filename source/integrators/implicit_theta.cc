@@ -14,7 +14,7 @@ namespace gmpm
     GrainContact<dim>                *contact,
     Walls<dim>                       &walls,
     PrescribedMotion<dim>            &prescribed_motion,
-    const Tensor<1, dim>             &gravity,
+    const BodyForce<dim>             &body_force,
     const unsigned int                n_node_colours,
     const parameters::ImplicitSolver &parameters,
     const MPI_Comm                    communicator,
@@ -23,7 +23,7 @@ namespace gmpm
     , contact(contact)
     , walls(walls)
     , prescribed_motion(prescribed_motion)
-    , gravity(gravity)
+    , body_force(body_force)
     , n_node_colours(n_node_colours)
     , parameters(parameters)
     , solver(parameters, communicator)
@@ -52,7 +52,7 @@ namespace gmpm
                                                         contact,
                                                         walls,
                                                         prescribed_motion,
-                                                        gravity,
+                                                        body_force,
                                                         n_node_colours,
                                                         grains,
                                                         dt,

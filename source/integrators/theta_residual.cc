@@ -11,7 +11,7 @@ namespace gmpm
     GrainContact<dim>           *contact,
     const Walls<dim>            &walls,
     const PrescribedMotion<dim> &prescribed_motion,
-    const Tensor<1, dim>        &gravity,
+    const BodyForce<dim>        &body_force,
     const unsigned int           n_node_colours,
     Grains                      &grains,
     const double                 dt,
@@ -20,7 +20,7 @@ namespace gmpm
     , contact(contact)
     , walls(walls)
     , prescribed_motion(prescribed_motion)
-    , gravity(gravity)
+    , body_force(body_force)
     , n_node_colours(n_node_colours)
     , grains(grains)
     , dt(dt)
@@ -83,7 +83,7 @@ namespace gmpm
     decisions.start(perturbed ? ContactDecisions::Mode::replay :
                                 ContactDecisions::Mode::record);
     corrected_trial_momentum(theta * dt,
-                             gravity,
+                             body_force,
                              grains,
                              contact,
                              walls,
@@ -192,7 +192,7 @@ namespace gmpm
       dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, true, grains);
     StepReport report =
       corrected_trial_momentum(theta * dt,
-                               gravity,
+                               body_force,
                                grains,
                                contact,
                                walls,
@@ -206,11 +206,35 @@ namespace gmpm
         ledger->friction_work /= theta;
         ledger->bond_work /= theta;
       }
+    report.damping_dissipation /= theta;
     report.theta_dissipation   = work.elastic_stress_work;
     report.plastic_dissipation = work.plastic_dissipation;
     report.dt                  = dt;
 
-    // v^1 from v^theta, Eq. (41).
+    // The residual F = m x - m v~ at the solution sums, over a grain, to
+    // that grain's share of the step's momentum error (the internal and
+    // contact forces in m v~ sum to zero). Each grain's v^theta is x
+    // shifted uniformly by - sum F / sum m per component, so the step
+    // conserves momentum to round-off whatever the Newton tolerance, and
+    // no node of small mass is moved by its own F / m. Then v^1 from
+    // v^theta, Eq. (41).
+    std::vector<double> sums(2 * dim * grains.size(), 0.);
+    for (const Unknown &u : unknowns)
+      {
+        GrainField<dim> &grain = *grains[u.grain];
+        const double     m     = grain.mass().local_element(u.dof);
+        double *s = sums.data() + 2 * dim * u.grain + 2 * (u.dof % dim);
+        s[0] += m * grain.new_velocity().local_element(u.dof) -
+                grain.new_momentum().local_element(u.dof);
+        s[1] += m;
+      }
+    if (!grains.empty())
+      Utilities::MPI::sum(sums, grains[0]->mass().get_mpi_communicator(), sums);
+    for (const Unknown &u : unknowns)
+      {
+        const double *s = sums.data() + 2 * dim * u.grain + 2 * (u.dof % dim);
+        grains[u.grain]->new_velocity().local_element(u.dof) -= s[0] / s[1];
+      }
     for (auto &grain : grains)
       {
         auto       &v  = grain->new_velocity();

@@ -6,34 +6,47 @@ namespace gmpm
   StepReport
   corrected_trial_momentum(
     const double                                   step,
-    const Tensor<1, dim>                          &gravity,
+    const BodyForce<dim>                          &body_force,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     GrainContact<dim>                             *contact,
     const Walls<dim>                              &walls,
     const PrescribedMotion<dim>                   &prescribed_motion,
     const typename GrainContact<dim>::Evaluation   evaluation,
     ContactDecisions                              *decisions,
-    TimerOutput                                   *timer)
+    TimerOutput                                   *timer,
+    const bool                                     from_new_momentum)
   {
+    StepReport report;
+    const bool damped =
+      body_force.damping != parameters::Damping::none && step > 0;
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
         GrainField<dim> &grain = *grains[g];
         const auto      &m     = grain.mass();
-        const auto      &p     = grain.momentum();
-        const auto      &f     = grain.force();
         auto            &p1    = grain.new_momentum();
+        const auto      &p     = from_new_momentum ? p1 : grain.momentum();
+        const auto      &f     = grain.force();
+        const auto      &v     = grain.new_velocity();
         // Eqs. (41), (47) with f = 0. Owned DoFs are numbered node by node,
         // components consecutively.
         for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
-          p1.local_element(i) =
-            p.local_element(i) +
-            step * (f.local_element(i) + m.local_element(i) * gravity[i % dim]);
+          {
+            const double m_i = m.local_element(i);
+            double f_i = f.local_element(i) + m_i * body_force.gravity[i % dim];
+            if (damped && !prescribed_motion.is_driven(g))
+              {
+                const double v_i = v.local_element(i);
+                const double f_d = body_force.damping_force(m_i, v_i);
+                report.damping_dissipation -= step * f_d * v_i;
+                f_i += f_d;
+              }
+            p1.local_element(i) = p.local_element(i) + step * f_i;
+          }
         if (prescribed_motion.is_driven(g))
           prescribed_motion.impose(g, grain, p1);
         p1.update_ghost_values();
       }
 
-    StepReport report;
     if (contact)
       {
         std::unique_ptr<TimerOutput::Scope> scope;
@@ -51,22 +64,24 @@ namespace gmpm
 
   template StepReport
   corrected_trial_momentum<2>(const double,
-                              const Tensor<1, 2> &,
+                              const BodyForce<2> &,
                               std::vector<std::unique_ptr<GrainField<2>>> &,
                               GrainContact<2> *,
                               const Walls<2> &,
                               const PrescribedMotion<2> &,
                               const GrainContact<2>::Evaluation,
                               ContactDecisions *,
-                              TimerOutput *);
+                              TimerOutput *,
+                              const bool);
   template StepReport
   corrected_trial_momentum<3>(const double,
-                              const Tensor<1, 3> &,
+                              const BodyForce<3> &,
                               std::vector<std::unique_ptr<GrainField<3>>> &,
                               GrainContact<3> *,
                               const Walls<3> &,
                               const PrescribedMotion<3> &,
                               const GrainContact<3>::Evaluation,
                               ContactDecisions *,
-                              TimerOutput *);
+                              TimerOutput *,
+                              const bool);
 } // namespace gmpm

@@ -33,7 +33,7 @@ namespace gmpm
     const double                                            fringe_order)
   {
     using PP                        = PointProperties<dim>;
-    const unsigned int       n_data = 1 + dim + PP::n_sym + 7;
+    const unsigned int       n_data = get_dataset_names().size();
     std::vector<PointStress> stress;
     stress.reserve(points.handler().n_locally_owned_particles());
     double max_difference = 0;
@@ -70,6 +70,10 @@ namespace gmpm
           fringe_value(p.difference, max_difference, fringe_order);
         patch.data(r++, 0) = q[PP::volume];
         patch.data(r++, 0) = q[PP::mass];
+        AssertThrow(r == n_data,
+                    ExcMessage("Internal error: the particle output wrote " +
+                               std::to_string(r) + " fields for " +
+                               std::to_string(n_data) + " names."));
         patches.push_back(std::move(patch));
       }
   }

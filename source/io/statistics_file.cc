@@ -12,7 +12,8 @@ namespace gmpm
   StatisticsFile::StatisticsFile(const std::string         &filename,
                                  const std::vector<Column> &columns,
                                  const unsigned int         precision,
-                                 const MPI_Comm             communicator)
+                                 const MPI_Comm             communicator,
+                                 const std::string         &title)
     : n_columns(columns.size())
     , precision(precision)
     , is_root(Utilities::MPI::this_mpi_process(communicator) == 0)
@@ -23,7 +24,7 @@ namespace gmpm
     AssertThrow(out.good(),
                 ExcMessage("Cannot write the statistics file <" + filename +
                            ">."));
-    out << "# gmpm statistics: one row per recorded step; columns:\n";
+    out << "# " << title << "; columns:\n";
     for (unsigned int c = 0; c < columns.size(); ++c)
       out << "# " << std::setw(2) << c + 1 << ' ' << columns[c].name << ": "
           << columns[c].description << '\n';

@@ -30,13 +30,17 @@ namespace gmpm
             prm.declare_entry(
               side_name(side),
               "wall",
-              Patterns::Selection("wall|attached wall|open|periodic"),
+              Patterns::Selection("wall|clamped|attached wall|open|periodic"),
               "Side " + side_name(side) + " (normal along coordinate " +
                 std::to_string(side / 2) +
                 "): wall = rigid wall moving with '" + side_name(side) +
                 " wall velocity': contact with the wall stops a grain's "
                 "approach, lets it leave freely and applies the wall "
-                "friction, Eqs. (49)-(54); attached wall = the grains with "
+                "friction, Eqs. (49)-(54); clamped = a no-slip wall: the "
+                "grain nodes on it move with the wall's velocity, in every "
+                "direction and whether the grain approaches or leaves (a "
+                "clamped support; the grain deforms freely elsewhere); "
+                "attached wall = the grains with "
                 "mass on its nodes at the start are attached to it: it "
                 "carries them as rigid bodies with its velocity (other "
                 "grains meet them by contact), and it is a wall for the "
@@ -74,8 +78,9 @@ namespace gmpm
         for (unsigned int side = 0; side < 2 * dim; ++side)
           {
             const std::string type = prm.get(side_name(side));
-            sides[side]            = type == "wall"     ? BoundaryType::wall :
-                                     type == "open"     ? BoundaryType::open :
+            sides[side]            = type == "wall"    ? BoundaryType::wall :
+                                     type == "clamped" ? BoundaryType::clamped :
+                                     type == "open"    ? BoundaryType::open :
                                      type == "periodic" ? BoundaryType::periodic :
                                                           BoundaryType::attached_wall;
             const std::string name = side_name(side) + " wall velocity";

@@ -48,6 +48,18 @@ namespace gmpm
                         vector_text<dim>("0"),
                         vector_pattern<dim>(),
                         "Initial velocity of the grain (m/s).");
+      prm.declare_entry("Velocity function",
+                        "",
+                        Patterns::Anything(),
+                        "Empty: every point starts with 'Velocity'. "
+                        "Otherwise the initial velocity field of the grain "
+                        "(m/s): one function of the position x, y" +
+                          std::string(dim == 3 ? ", z" : "") +
+                          " (m) per component separated by ';' (muparser "
+                          "syntax, pi known), e.g. '0.01*cos(pi*(x - "
+                          "0.2)); 0' for a vibration mode or '-2*(y - 0.5); "
+                          "2*(x - 0.5)' for a rotation at 2 rad/s about "
+                          "(0.5, 0.5); 'Velocity' must then be left at 0.");
       prm.declare_entry("Prescribed velocity",
                         "",
                         Patterns::Anything(),
@@ -75,7 +87,41 @@ namespace gmpm
       upper_corner                 = get_point<dim>(prm, "Upper corner");
       material                     = prm.get("Material");
       velocity                     = get_vector<dim>(prm, "Velocity");
-      prescribed_velocity          = prm.get("Prescribed velocity");
+      velocity_function            = prm.get("Velocity function");
+      if (!velocity_function.empty())
+        {
+          require(velocity.norm() == 0,
+                  path + "/Velocity",
+                  prm.get("Velocity"),
+                  "give either 'Velocity' or 'Velocity function', not "
+                  "both.");
+          try
+            {
+              velocity_field = std::make_shared<FunctionParser<dim>>(dim);
+              velocity_field->initialize(
+                FunctionParser<dim>::default_variable_names(),
+                velocity_function,
+                {{"pi", numbers::PI}});
+              const Point<dim> x =
+                shape == GrainShape::disk ?
+                  center :
+                  lower_corner + 0.5 * (upper_corner - lower_corner);
+              for (unsigned int d = 0; d < dim; ++d)
+                AssertThrow(std::isfinite(initial_velocity(x)[d]),
+                            ExcMessage("not finite"));
+            }
+          catch (...)
+            {
+              require(false,
+                      path + "/Velocity function",
+                      velocity_function,
+                      "must be " + std::to_string(dim) + " functions of " +
+                        (dim == 2 ? "x, y" : "x, y, z") +
+                        " separated by ';', finite at the grain's "
+                        "centre.");
+            }
+        }
+      prescribed_velocity = prm.get("Prescribed velocity");
       if (!prescribed_velocity.empty())
         {
           try
@@ -106,6 +152,19 @@ namespace gmpm
                   prm.get("Upper corner"),
                   "each coordinate must exceed that of the lower corner (" +
                     prm.get("Lower corner") + ").");
+    }
+
+
+    template <int dim>
+    Tensor<1, dim>
+    Grain<dim>::initial_velocity(const Point<dim> &x) const
+    {
+      if (!velocity_field)
+        return velocity;
+      Tensor<1, dim> v;
+      for (unsigned int d = 0; d < dim; ++d)
+        v[d] = velocity_field->value(x, d);
+      return v;
     }
 
 

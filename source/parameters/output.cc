@@ -44,6 +44,17 @@ namespace gmpm
                           Patterns::Integer(1),
                           "Write a statistics row every this many steps "
                           "(and always the first and last).");
+        prm.declare_entry("Write grain statistics",
+                          "false",
+                          Patterns::Bool(),
+                          "Also write grain_statistics in the output "
+                          "directory: at every statistics row, one row per "
+                          "grain with its mass (kg; kg/m in 2D), centre of "
+                          "mass (m), centre-of-mass velocity (m/s) and "
+                          "angular momentum about the centre of mass "
+                          "(kg m^2/s; per unit depth in 2D), and in 2D its "
+                          "moment of inertia (kg m^2/m) and mean angular "
+                          "velocity L / I (rad/s), from the material points.");
         prm.declare_entry("Statistics precision",
                           "10",
                           Patterns::Integer(3, 17),
@@ -79,9 +90,10 @@ namespace gmpm
                 "Output/Statistics file",
                 statistics_file,
                 "must be a plain file name.");
-        statistics_interval  = prm.get_integer("Statistics interval");
-        statistics_precision = prm.get_integer("Statistics precision");
-        progress_interval    = prm.get_double("Progress interval");
+        statistics_interval    = prm.get_integer("Statistics interval");
+        statistics_precision   = prm.get_integer("Statistics precision");
+        write_grain_statistics = prm.get_bool("Write grain statistics");
+        progress_interval      = prm.get_double("Progress interval");
       }
       prm.leave_subsection();
     }

@@ -18,6 +18,19 @@ namespace gmpm
                           "of Eqs. (44)-(47); implicit = the theta scheme of "
                           "Eqs. (38)-(43) solved by Jacobian-free "
                           "Newton-Krylov (subsection 'Implicit solver').");
+        prm.declare_entry(
+          "Explicit stress velocity",
+          "constrained",
+          Patterns::Selection("constrained|transferred"),
+          "The grid velocity v^0 whose gradient gives the explicit strain "
+          "increment, Eq. (46): constrained = the velocity transferred from "
+          "the points (36)-(37) with the contact, bond and wall corrections "
+          "(49)-(55) imposed, as v^1 of the previous step satisfied them "
+          "(bodies at rest on walls or bonded stay at rest); transferred "
+          "= the transferred velocity as it is (the paper's Eq. (46) read "
+          "literally: the corrections never enter the strain, so a box "
+          "resting on a floor gains energy and jumps and bonded bodies "
+          "blow up; it gains less energy in fast wall impacts).");
         prm.declare_entry("End time",
                           "1",
                           Patterns::Double(),
@@ -53,6 +66,19 @@ namespace gmpm
                           vector_text<dim>("0"),
                           vector_pattern<dim>(),
                           "Body force per unit mass (m/s^2).");
+        prm.declare_entry(
+          "Damping",
+          "none",
+          Patterns::Selection("none|viscous"),
+          "Artificial damping of the grid velocities, for runs that should "
+          "reach static equilibrium; it changes the dynamics and its work "
+          "is booked as damping_dissipation. none; viscous = the nodal "
+          "force -c m v (c = 'Damping coefficient', 1/s; critical for a "
+          "mode of angular frequency omega at c = 2 omega).");
+        prm.declare_entry("Damping coefficient",
+                          "0",
+                          Patterns::Double(0),
+                          "c (1/s) of viscous damping, see 'Damping'.");
       }
       prm.leave_subsection();
     }
@@ -67,7 +93,11 @@ namespace gmpm
         integrator = prm.get("Integrator") == "explicit" ?
                        Integrator::explicit_leapfrog :
                        Integrator::implicit_theta;
-        end_time   = prm.get_double("End time");
+        explicit_stress_velocity =
+          prm.get("Explicit stress velocity") == "constrained" ?
+            ExplicitStressVelocity::constrained :
+            ExplicitStressVelocity::transferred;
+        end_time = prm.get_double("End time");
         require(end_time > 0,
                 "Time integration/End time",
                 prm.get("End time"),
@@ -91,7 +121,10 @@ namespace gmpm
                 "Time integration/Time step",
                 prm.get("Time step"),
                 "the time step must be > 0 s.");
-        gravity = get_vector<dim>(prm, "Gravity");
+        gravity                = get_vector<dim>(prm, "Gravity");
+        const std::string name = prm.get("Damping");
+        damping = name == "viscous" ? Damping::viscous : Damping::none;
+        damping_coefficient = prm.get_double("Damping coefficient");
       }
       prm.leave_subsection();
     }

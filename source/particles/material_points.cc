@@ -111,7 +111,8 @@ namespace gmpm
         p[PP::grain]  = s.grain;
         p[PP::mass]   = material.density * point_volume;
         p[PP::volume] = point_volume;
-        PP::set_velocity(p, grains.grains[s.grain].velocity);
+        PP::set_velocity(p,
+                         grains.grains[s.grain].initial_velocity(s.location));
         // Unstressed, unstrained, no plastic strain.
         for (unsigned int c = PP::stress; c < properties.size(); ++c)
           p[c] = 0;

@@ -33,7 +33,9 @@ namespace gmpm
          "s = sum_p V_p e_e,p : T : e_e,p / 2, Eq. (78), with the elastic "
          "strain e_e (J; J/m)"},
         {"total_energy", "E = k + s (J; J/m)"},
-        {"relative_energy_change", "(E - E^0) / E^0 (-)"}};
+        {"relative_energy_change",
+         "(E - E^0) / E_s (-), E_s = E^0, or the largest E so far when "
+         "E^0 = 0"}};
       const char *axis[] = {"x", "y", "z"};
       for (unsigned int d = 0; d < dim; ++d)
         columns.push_back(
@@ -79,13 +81,14 @@ namespace gmpm
          ">= 0 (J; J/m)"});
       columns.push_back({"dissipated_energy",
                          "theta_dissipation + lumped_mass_dissipation + "
-                         "friction_dissipation + plastic_dissipation "
-                         "(J; J/m)"});
+                         "friction_dissipation + plastic_dissipation + "
+                         "damping_dissipation (J; J/m)"});
       columns.push_back(
         {"energy_balance",
          "(E + dissipated_energy - normal_contact_work - bond_work - E^0) "
-         "/ E^0: zero if Eq. (85) and the work of the normal and bond "
-         "corrections account for every change of E (-)"});
+         "/ E_s: zero if Eq. (85) and the work of the normal and bond "
+         "corrections account for every change of E; E_s as for "
+         "relative_energy_change (-)"});
       columns.push_back(
         {"newton_iterations",
          "Newton iterations of the step leading to this row (all attempts)"});
@@ -112,6 +115,11 @@ namespace gmpm
         {"fraction_above_threshold",
          "fraction of the grain area with sigma_1 - sigma_2 above 'Stress "
          "diagnostics/Stress threshold' (-)"});
+      columns.push_back(
+        {"damping_dissipation",
+         "energy removed by the artificial damping so far (Time "
+         "integration/Damping), >= 0 (J; J/m); included in "
+         "dissipated_energy"});
       return columns;
     }
   } // namespace
@@ -141,22 +149,25 @@ namespace gmpm
     , walls(parameters.boundary)
   {
     if (prm.time.integrator == parameters::Integrator::implicit_theta)
-      integrator = std::make_unique<ImplicitTheta<dim>>(transfer,
-                                                        contact.get(),
-                                                        walls,
-                                                        prescribed_motion,
-                                                        prm.time.gravity,
-                                                        grid.n_node_colours(),
-                                                        prm.implicit_solver,
-                                                        communicator,
-                                                        timer);
+      integrator =
+        std::make_unique<ImplicitTheta<dim>>(transfer,
+                                             contact.get(),
+                                             walls,
+                                             prescribed_motion,
+                                             BodyForce<dim>(prm.time),
+                                             grid.n_node_colours(),
+                                             prm.implicit_solver,
+                                             communicator,
+                                             timer);
     else
-      integrator = std::make_unique<ExplicitLeapfrog<dim>>(transfer,
-                                                           contact.get(),
-                                                           walls,
-                                                           prescribed_motion,
-                                                           prm.time.gravity,
-                                                           timer);
+      integrator = std::make_unique<ExplicitLeapfrog<dim>>(
+        transfer,
+        contact.get(),
+        walls,
+        prescribed_motion,
+        BodyForce<dim>(prm.time),
+        prm.time.explicit_stress_velocity,
+        timer);
     for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
       grains.push_back(std::make_unique<GrainField<dim>>(
         grid, grid_nodes, prm.boundary, prm.contact.bonding()));
@@ -216,8 +227,8 @@ namespace gmpm
                                energy.grid_kinetic,
                                energy.strain,
                                E,
-                               initial_energy > 0 ?
-                                 (E - initial_energy) / initial_energy :
+                               energy_scale > 0 ?
+                                 (E - initial_energy) / energy_scale :
                                  0.};
     for (unsigned int d = 0; d < dim; ++d)
       row.push_back(energy.momentum[d]);
@@ -251,15 +262,18 @@ namespace gmpm
       Utilities::MPI::sum(accumulated_lumped_mass_dissipation, communicator);
     const double plastic_dissipation =
       Utilities::MPI::sum(accumulated_plastic_dissipation, communicator);
+    const double damping_dissipation =
+      Utilities::MPI::sum(accumulated_damping_dissipation, communicator);
     const double dissipated = theta_dissipation + lumped_mass_dissipation -
-                              sums[3] + plastic_dissipation;
+                              sums[3] + plastic_dissipation +
+                              damping_dissipation;
     row.push_back(theta_dissipation);
     row.push_back(lumped_mass_dissipation);
     row.push_back(dissipated);
     // sums[2], sums[4]: work of the normal and bond corrections so far.
-    row.push_back(initial_energy > 0 ?
+    row.push_back(energy_scale > 0 ?
                     (E + dissipated - sums[2] - sums[4] - initial_energy) /
-                      initial_energy :
+                      energy_scale :
                     0.);
     row.push_back(report.solver.newton_iterations);
     row.push_back(report.solver.linear_iterations);
@@ -271,6 +285,7 @@ namespace gmpm
     row.push_back(stress.mean());
     row.push_back(stress.maximum());
     row.push_back(stress.fraction_above_threshold());
+    row.push_back(damping_dissipation);
     return row;
   }
 
@@ -316,6 +331,22 @@ namespace gmpm
         grid_nodes.sum_grains(grains);
         write_grid_frame(grid_nodes, *grid_series, time);
       }
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::write_statistics(const double              dt,
+                                   const EnergyBalance<dim> &energy,
+                                   const StepReport         &report)
+  {
+    max_energy   = std::max(max_energy, energy.total());
+    energy_scale = initial_energy > 0 ? initial_energy : max_energy;
+    statistics->write_row(statistics_row(step, time, dt, energy, report));
+    if (grain_statistics)
+      grain_statistics->write(step,
+                              time,
+                              measure_grain_motion(points, grains.size()));
   }
 
 
@@ -382,14 +413,24 @@ namespace gmpm
     }
     const EnergyBalance<dim> initial    = energy_balance();
     initial_energy                      = initial.total();
+    max_energy                          = 0;
+    energy_scale                        = 0;
     accumulated_contact                 = ContactLedger();
     accumulated_theta_dissipation       = 0;
     accumulated_lumped_mass_dissipation = 0;
     accumulated_plastic_dissipation     = 0;
+    accumulated_damping_dissipation     = 0;
     n_frames                            = 0;
     accumulated_histogram.reset();
     time_step_limit = std::numeric_limits<double>::infinity();
-    statistics->write_row(statistics_row(0, 0., 0., initial, StepReport()));
+    if (prm.output.write_grain_statistics)
+      grain_statistics =
+        std::make_unique<GrainStatistics<dim>>(dir + "/grain_statistics",
+                                               prm.output.statistics_precision,
+                                               communicator);
+    time = 0;
+    step = 0;
+    write_statistics(0., initial, StepReport());
     if (vtu)
       {
         TimerOutput::Scope t(timer, "output");
@@ -406,8 +447,6 @@ namespace gmpm
                          0,
                          0,
                          0};
-    time        = 0;
-    step        = 0;
     next_output = prm.output.output_interval;
   }
 
@@ -443,6 +482,7 @@ namespace gmpm
     accumulated_theta_dissipation += report.theta_dissipation;
     accumulated_lumped_mass_dissipation += report.lumped_mass_dissipation;
     accumulated_plastic_dissipation += report.plastic_dissipation;
+    accumulated_damping_dissipation += report.damping_dissipation;
     summary.newton_iterations += report.solver.newton_iterations;
     summary.linear_iterations += report.solver.linear_iterations;
     summary.residual_evaluations += report.solver.residual_evaluations;
@@ -467,13 +507,13 @@ namespace gmpm
       {
         TimerOutput::Scope       t(timer, "diagnostics");
         const EnergyBalance<dim> e = energy_balance();
-        statistics->write_row(statistics_row(step, time, dt, e, report));
+        write_statistics(dt, e, report);
         summary.final_energy = e.total();
         summary.n_points     = e.n_points;
-        if (initial_energy > 0)
+        if (energy_scale > 0)
           summary.max_relative_energy_change =
             std::max(summary.max_relative_energy_change,
-                     std::abs(e.total() - initial_energy) / initial_energy);
+                     std::abs(e.total() - initial_energy) / energy_scale);
       }
     if (prm.output.output_interval > 0 &&
         (finished || time >= next_output - time_eps))
@@ -511,7 +551,7 @@ namespace gmpm
         .count();
     pcout << "Finished: " << step << " steps to t = " << std::setprecision(6)
           << time
-          << " s; max |E - E0|/E0 = " << summary.max_relative_energy_change
+          << " s; max |E - E0|/E_s = " << summary.max_relative_energy_change
           << "; " << double(summary.n_points) * step / summary.loop_seconds
           << " particle-steps/s; points lost through open sides: "
           << points.n_lost_points() << std::endl;

@@ -21,10 +21,17 @@ namespace gmpm
     operator+=(const ContactLedger &other)
     {
       n_contact_nodes += other.n_contact_nodes;
+      add_work(other);
+      return *this;
+    }
+
+    /** Add the work of @p other, not its node count. */
+    void
+    add_work(const ContactLedger &other)
+    {
       normal_work += other.normal_work;
       friction_work += other.friction_work;
       bond_work += other.bond_work;
-      return *this;
     }
   };
 } // namespace gmpm

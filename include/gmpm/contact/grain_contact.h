@@ -67,6 +67,12 @@ namespace gmpm
       /** The correction of a step (explicit, or implicit at the solution):
        *  failed bonds break. */
       final,
+      /**
+       * The start velocity v^0 of an explicit step, before the stress
+       * update: bonds hold (their strength is checked by the final
+       * correction of the step) and none breaks.
+       */
+      start,
       /** A trial state of the implicit solve: no bond breaks. */
       trial,
       /** As trial, and record the centre-of-mass velocity of every contact
@@ -119,14 +125,16 @@ namespace gmpm
     /**
      * Whether the grain of entry begin + k is bonded to another grain at
      * this node and the bond holds: its normal traction is below
-     * sigma_bond, Eq. (12). A bond that fails is queued to break.
+     * sigma_bond, Eq. (12), or @p check_strength is false. A bond that
+     * fails is queued to break.
      */
     bool
     bonded_to_node(const Grains         &grains,
                    const unsigned int    begin,
                    const unsigned int    end,
                    const unsigned int    k,
-                   const Tensor<1, dim> &normal);
+                   const Tensor<1, dim> &normal,
+                   const bool            check_strength);
 
     /** Break the queued bonds on every rank. Collective. */
     void

@@ -27,7 +27,10 @@ namespace gmpm
    * The correction acts on the nodal momentum m_gi v_gi, never dividing by
    * the nodal mass, so nodes of tiny mass at grain edges are harmless.
    *
-   * An attached wall acts like a wall here; the grains touching it at the
+   * A clamped side is a no-slip wall: every grain node on it takes the
+   * wall's velocity, approaching or leaving, and the correction's work goes
+   * to the normal work of the ledger. An attached wall acts like a wall
+   * here; the grains touching it at the
    * start are carried by it (PrescribedMotion). Wall velocities are
    * functions of time.
    */

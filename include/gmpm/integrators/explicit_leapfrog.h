@@ -5,6 +5,7 @@
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
+#include <gmpm/integrators/body_force.h>
 #include <gmpm/integrators/time_integrator.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
 
@@ -17,12 +18,16 @@ namespace gmpm
    * The explicit leapfrog step of Section 3.3, Eqs. (44)-(47), (42)-(43),
    * starting from grid fields already transferred from the particles:
    *
-   * 1. strain increment, volume and stress at the half step (44)-(46) from
-   *    the grid velocity v^0, and the internal force;
-   * 2. trial momentum m v~^1 = m v^0 + dt (f_int + m g), Eq. (47) with f = 0;
-   * 3. contact between grains, then walls, fix the normal approach and
+   * 1. the contact, bond and wall conditions imposed on the transferred
+   *    velocity v^0 (Eqs. (49)-(55) with f = 0, walls and drivers at t^n),
+   *    unless @p stress_velocity is 'transferred';
+   * 2. strain increment, volume and stress at the half step (44)-(46) from
+   *    that v^0, and the internal force;
+   * 3. trial momentum m v~^1 = m v^0 + dt (f_int + m g), Eq. (47) with f = 0;
+   * 4. contact between grains, then walls, fix the normal approach and
    *    friction, Eqs. (49)-(55) with phi = 1; driven grains take m v(t+dt);
-   * 4. particles take the velocity increment (43) and move with v^1 (42).
+   * 5. particles take the velocity increment (43) from the transferred v^0
+   *    to v^1 and move with v^1 (42).
    */
   template <int dim>
   class ExplicitLeapfrog : public TimeIntegrator<dim>
@@ -31,23 +36,25 @@ namespace gmpm
     using typename TimeIntegrator<dim>::Grains;
 
     /** @p contact may be null (a single grain needs none). */
-    ExplicitLeapfrog(ParticleGridTransfer<dim> &transfer,
-                     GrainContact<dim>         *contact,
-                     Walls<dim>                &walls,
-                     PrescribedMotion<dim>     &prescribed_motion,
-                     const Tensor<1, dim>      &gravity,
-                     TimerOutput               &timer);
+    ExplicitLeapfrog(ParticleGridTransfer<dim>               &transfer,
+                     GrainContact<dim>                       *contact,
+                     Walls<dim>                              &walls,
+                     PrescribedMotion<dim>                   &prescribed_motion,
+                     const BodyForce<dim>                    &body_force,
+                     const parameters::ExplicitStressVelocity stress_velocity,
+                     TimerOutput                             &timer);
 
     StepReport
     step(const double time, const double dt, Grains &grains) override;
 
   private:
-    ParticleGridTransfer<dim> &transfer;
-    GrainContact<dim>         *contact;
-    Walls<dim>                &walls;
-    PrescribedMotion<dim>     &prescribed_motion;
-    const Tensor<1, dim>       gravity;
-    TimerOutput               &timer;
+    ParticleGridTransfer<dim>               &transfer;
+    GrainContact<dim>                       *contact;
+    Walls<dim>                              &walls;
+    PrescribedMotion<dim>                   &prescribed_motion;
+    const BodyForce<dim>                     body_force;
+    const parameters::ExplicitStressVelocity stress_velocity;
+    TimerOutput                             &timer;
   };
 } // namespace gmpm
 

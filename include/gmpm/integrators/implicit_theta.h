@@ -4,6 +4,7 @@
 #include <gmpm/contact/grain_contact.h>
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
+#include <gmpm/integrators/body_force.h>
 #include <gmpm/integrators/time_integrator.h>
 #include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/solvers/newton_krylov.h>
@@ -37,7 +38,7 @@ namespace gmpm
                   GrainContact<dim>                *contact,
                   Walls<dim>                       &walls,
                   PrescribedMotion<dim>            &prescribed_motion,
-                  const Tensor<1, dim>             &gravity,
+                  const BodyForce<dim>             &body_force,
                   const unsigned int                n_node_colours,
                   const parameters::ImplicitSolver &parameters,
                   const MPI_Comm                    communicator,
@@ -51,7 +52,7 @@ namespace gmpm
     GrainContact<dim>                *contact;
     Walls<dim>                       &walls;
     PrescribedMotion<dim>            &prescribed_motion;
-    const Tensor<1, dim>              gravity;
+    const BodyForce<dim>              body_force;
     const unsigned int                n_node_colours;
     const parameters::ImplicitSolver &parameters;
     const solvers::NewtonKrylov       solver;

@@ -5,6 +5,7 @@
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
+#include <gmpm/integrators/body_force.h>
 #include <gmpm/integrators/time_integrator.h>
 #include <gmpm/solvers/nonlinear_system.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
@@ -51,7 +52,7 @@ namespace gmpm
                   GrainContact<dim>           *contact,
                   const Walls<dim>            &walls,
                   const PrescribedMotion<dim> &prescribed_motion,
-                  const Tensor<1, dim>        &gravity,
+                  const BodyForce<dim>        &body_force,
                   const unsigned int           n_node_colours,
                   Grains                      &grains,
                   const double                 dt,
@@ -96,11 +97,13 @@ namespace gmpm
      * The solution @p x becomes the step: stresses, strains and volumes
      * of the points move to level 1, bonds that fail break, and each
      * grain's new_velocity() holds v^1 = (v^theta - (1 - theta) v^0) /
-     * theta. Returns the contact and wall ledgers (the work over the whole
-     * step: the corrections act on the momentum at n + theta, so their work
-     * is divided by theta, Eq. (74)) and this rank's strain part of the
-     * theta term of Eq. (85) in theta_dissipation, before the factor
-     * theta - 1/2.
+     * theta, with v^theta = @p x shifted per grain and component by the
+     * mean of the residual, - sum_i F_i / sum_i m_i, so that momentum is
+     * conserved to round-off at any Newton tolerance. Returns the contact and
+     * wall ledgers (the work over the whole step: the corrections act on the
+     * momentum at n + theta, so their work is divided by theta, Eq. (74)) and
+     * this rank's strain part of the theta term of Eq. (85) in
+     * theta_dissipation, before the factor theta - 1/2.
      */
     StepReport
     commit(const std::vector<double> &x);
@@ -121,7 +124,7 @@ namespace gmpm
     GrainContact<dim>           *contact;
     const Walls<dim>            &walls;
     const PrescribedMotion<dim> &prescribed_motion;
-    const Tensor<1, dim>         gravity;
+    const BodyForce<dim>         body_force;
     const unsigned int           n_node_colours;
     Grains                      &grains;
     const double                 dt;

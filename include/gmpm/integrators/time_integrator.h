@@ -28,6 +28,9 @@ namespace gmpm
     double lumped_mass_dissipation = 0;
     /** -P, the plastic work of Eq. (83) (J; J/m). */
     double plastic_dissipation = 0;
+    /** Work removed by the artificial damping (Time integration/Damping),
+     *  >= 0 (J; J/m). */
+    double damping_dissipation = 0;
     /** Newton-Krylov totals over all attempts (implicit only). */
     solvers::SolveReport solver;
     /** An attempt whose failure halved dt (Section 8.2). */

@@ -6,6 +6,7 @@
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
+#include <gmpm/integrators/body_force.h>
 #include <gmpm/integrators/time_integrator.h>
 
 #include <deal.II/base/tensor.h>
@@ -19,8 +20,13 @@ namespace gmpm
   /**
    * The corrected trial momentum of both integrators, in momentum form (no
    * division by the nodal mass): each grain's new_momentum() becomes
-   * m v~ = m v^0 + @p step (f_int + m g), Eq. (47) (step = dt) or Eq. (41)
+   * m v~ = m v^0 + @p step (f_int + m g + f_d), Eq. (47) (step = dt) or Eq. (41)
    * to n + theta (step = theta dt), with f = 0; driven grains take m v(t);
+   * m v^0 is momentum(), or, with @p from_new_momentum, what new_momentum()
+   * holds on entry (the explicit step's constrained start momentum); f_d
+   * is the damping force of @p body_force at the velocity new_velocity()
+   * (explicit: the constrained v^0; implicit: the trial v^theta), whose
+   * work -step f_d . v goes to damping_dissipation;
    * then the contact between grains (if @p contact) and the walls correct
    * it, Eqs. (49)-(55), with @p evaluation and @p decisions passed to the
    * contact and wall corrections. Owned entries are corrected; ghosts of
@@ -32,14 +38,15 @@ namespace gmpm
   StepReport
   corrected_trial_momentum(
     const double                                   step,
-    const Tensor<1, dim>                          &gravity,
+    const BodyForce<dim>                          &body_force,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     GrainContact<dim>                             *contact,
     const Walls<dim>                              &walls,
     const PrescribedMotion<dim>                   &prescribed_motion,
     const typename GrainContact<dim>::Evaluation   evaluation,
     ContactDecisions                              *decisions,
-    TimerOutput                                   *timer);
+    TimerOutput                                   *timer,
+    const bool                                     from_new_momentum = false);
 } // namespace gmpm
 
 #endif

@@ -36,12 +36,15 @@ namespace gmpm
       const std::vector<unsigned int>                        &grain_material,
       const double                                            fringe_order);
 
-  private:
+    /** One patch per point, with one data row per dataset name. */
     const std::vector<DataOutBase::Patch<0, dim>> &
     get_patches() const override;
 
+    /** The names of the data rows, in order. */
     std::vector<std::string>
     get_dataset_names() const override;
+
+  private:
 
     std::vector<
       std::tuple<unsigned int,

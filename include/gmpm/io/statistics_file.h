@@ -24,10 +24,12 @@ namespace gmpm
     };
 
     /** Open @p filename (rank 0) and write the header. */
-    StatisticsFile(const std::string         &filename,
-                   const std::vector<Column> &columns,
-                   const unsigned int         precision,
-                   const MPI_Comm             communicator);
+    StatisticsFile(
+      const std::string         &filename,
+      const std::vector<Column> &columns,
+      const unsigned int         precision,
+      const MPI_Comm             communicator,
+      const std::string &title = "gmpm statistics: one row per recorded step");
 
     /** One row; @p values in the order of the columns. */
     void

@@ -20,6 +20,10 @@ namespace gmpm
        *  a grain (with Coulomb friction) and lets it leave freely,
        *  Eqs. (49)-(54). */
       wall,
+      /** Rigid no-slip wall: every grain node on it takes the wall's
+       *  velocity (approaching or leaving, normal and tangential); the rest
+       *  of the grain deforms freely. */
+      clamped,
       /** Rigid wall that carries the grains touching it at the start as
        *  rigid bodies with its velocity (grains attached to the wall,
        *  Section 8.5); a wall for all others. */

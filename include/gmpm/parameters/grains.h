@@ -1,10 +1,12 @@
 #ifndef gmpm_parameters_grains_h
 #define gmpm_parameters_grains_h
 
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,18 @@ namespace gmpm
       std::string material;
       /** Initial velocity (m/s). */
       Tensor<1, dim> velocity;
+      /**
+       * Empty, or the initial velocity field (m/s): one function of the
+       * position x, y (z) (m) per component separated by ';'; it replaces
+       * 'Velocity'.
+       */
+      std::string velocity_function;
+      /** The parsed velocity_function (null when it is empty). */
+      std::shared_ptr<FunctionParser<dim>> velocity_field;
+
+      /** The initial velocity of the grain's point at @p x (m/s). */
+      Tensor<1, dim>
+      initial_velocity(const Point<dim> &x) const;
       /**
        * Empty for a free grain; else 'v_x; v_y' functions of t (m/s): the
        * grain is a rigid body driven with that velocity (e.g. a piston).

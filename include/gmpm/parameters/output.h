@@ -23,6 +23,8 @@ namespace gmpm
       std::string  statistics_file;
       unsigned int statistics_interval;
       unsigned int statistics_precision;
+      /** Write the per-grain table grain_statistics with the statistics. */
+      bool write_grain_statistics;
       /** Wall-clock seconds between progress lines; 0: none. */
       double progress_interval;
 

@@ -9,6 +9,7 @@
 #include <gmpm/fields/grid_nodes.h>
 #include <gmpm/grid/background_grid.h>
 #include <gmpm/integrators/time_integrator.h>
+#include <gmpm/io/grain_statistics.h>
 #include <gmpm/io/statistics_file.h>
 #include <gmpm/io/vtu_series.h>
 #include <gmpm/materials/material_model.h>
@@ -104,6 +105,11 @@ namespace gmpm
                    const StepReport         &report) const;
     void
     write_frames(const double time);
+    /** The statistics row (and grain rows) of the current state. */
+    void
+    write_statistics(const double              dt,
+                     const EnergyBalance<dim> &energy,
+                     const StepReport         &report);
 
     const parameters::RunParameters<dim> &prm;
     const MPI_Comm                        communicator;
@@ -121,14 +127,19 @@ namespace gmpm
     Walls<dim>                                       walls;
     std::unique_ptr<TimeIntegrator<dim>>             integrator;
 
-    std::unique_ptr<StatisticsFile> statistics;
-    std::unique_ptr<VtuSeries>      particle_series;
-    std::unique_ptr<VtuSeries>      grid_series;
+    std::unique_ptr<StatisticsFile>       statistics;
+    std::unique_ptr<GrainStatistics<dim>> grain_statistics;
+    std::unique_ptr<VtuSeries>            particle_series;
+    std::unique_ptr<VtuSeries>            grid_series;
 
     double       time;
     unsigned int step;
     double       next_output;
     double       initial_energy;
+    /** Largest total energy of the recorded rows so far. */
+    double max_energy;
+    /** E_s of the relative energy columns: E^0, or max_energy if E^0 = 0. */
+    double energy_scale;
     /** This rank's contact work summed over all steps so far. */
     ContactLedger accumulated_contact;
     /** This rank's theta and lumped-mass dissipation so far, Eq. (85). */
@@ -136,6 +147,8 @@ namespace gmpm
     double accumulated_lumped_mass_dissipation;
     /** This rank's plastic dissipation so far, Eq. (83). */
     double accumulated_plastic_dissipation;
+    /** This rank's work of the artificial damping so far. */
+    double accumulated_damping_dissipation;
     /** VTU frames written so far; numbers the histogram files. */
     unsigned int n_frames;
     /** Histogram summed over the frames in the accumulation window. */

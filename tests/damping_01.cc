@@ -1,0 +1,92 @@
+// Static equilibrium reached with damping (Time integration/Damping). A
+// stack of two elastic boxes (each 0.5 m x 0.25 m, E = 1 MPa, nu = 0.3,
+// rho = 1000 kg/m^3, frictionless contact between them and with the floor)
+// released at rest under gravity g = 9.81 m/s^2, damped for 1 s, must come
+// to rest in the state of a bar of height H = 0.5 m in uniaxial stress
+// under its weight (plane strain, E' = E / (1 - nu^2)): displacement
+// u(y) = rho g (H y - y^2 / 2) / E', so with d = rho g H^2 / (3 E') the
+// centre of mass of the pair sinks by d, that of the lower box by 5/8 d and
+// that of the upper box by 11/8 d; the strain energy is half the work of
+// gravity, s = M g d / 2, and the rest, M g d / 2, is dissipated (the
+// ledger: s + dissipated_energy = W to the printed fraction). Viscous
+// damping (c = 200 1/s, near critical for the first mode), explicit and
+// implicit (theta = 1/2, 10 dt_exp); the remaining kinetic energy is below
+// 1e-6 M g d.
+
+#include <gmpm/diagnostics/grain_motion.h>
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include "grain_states.h"
+#include "scenes.h"
+#include "tests.h"
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit       log(argc, argv);
+  constexpr int    dim = 2;
+  constexpr double g = 9.81, rho = 1000, E = 1e6, nu = 0.3, H = 0.5;
+  const double     d = rho * g * H * H / (3 * E / (1 - nu * nu));
+  for (const std::string integrator : {"explicit", "implicit"})
+    {
+      const std::string name = "damping_01_" + integrator;
+      write_resting_box(name,
+                        integrator,
+                        0,
+                        0,
+                        true,
+                        "  set Damping = viscous\n"
+                        "  set Damping coefficient = 200");
+      gmpm::parameters::RunParameters<dim> prm;
+      prm.read(name + ".prm");
+      gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
+      simulator.initialize();
+      const auto start =
+        gmpm::measure_grain_motion(simulator.material_points(), 2);
+      while (simulator.advance())
+        ;
+      const auto end =
+        gmpm::measure_grain_motion(simulator.material_points(), 2);
+      const gmpm::EnergyBalance<dim> e = simulator.energy_balance();
+      const double                   M = end[0].mass + end[1].mass;
+      double                         W = 0;
+      for (unsigned int i = 0; i < 2; ++i)
+        W += end[i].mass * (prm.time.gravity *
+                            (end[i].centre_of_mass - start[i].centre_of_mass));
+      const double dy_lower =
+        end[0].centre_of_mass[1] - start[0].centre_of_mass[1];
+      const double dy_upper =
+        end[1].centre_of_mass[1] - start[1].centre_of_mass[1];
+      const double dy   = (end[0].mass * dy_lower + end[1].mass * dy_upper) / M;
+      const auto   rows = read_statistics(name + "/statistics");
+      deallog << integrator << ":" << std::endl;
+      deallog << "  rows read: " << check(rows.size() > 100) << std::endl;
+      deallog << "  sag of the pair / d = " << -dy / d
+              << ", within 2 % of 1: " << check(std::abs(-dy / d - 1) < 0.02)
+              << std::endl;
+      deallog << "  sag of the lower box / d = " << -dy_lower / d
+              << ", within 3 % of 5/8: "
+              << check(std::abs(-dy_lower / d / 0.625 - 1) < 0.03) << std::endl;
+      deallog << "  sag of the upper box / d = " << -dy_upper / d
+              << ", within 3 % of 11/8: "
+              << check(std::abs(-dy_upper / d / 1.375 - 1) < 0.03) << std::endl;
+      deallog << "  kinetic energy / (M g d) below 1e-6: "
+              << check(e.particle_kinetic < 1e-6 * M * g * d) << std::endl;
+      deallog << "  strain energy / W = " << e.strain / W
+              << ", within 3 % of 1/2: "
+              << check(std::abs(e.strain / W / 0.5 - 1) < 0.03) << std::endl;
+      if (!rows.empty())
+        {
+          const std::vector<double> &last = rows.back();
+          // dissipated_energy, normal_contact_work, bond_work (1-based 23,
+          // 14, 16), damping_dissipation (the last column).
+          const double ledger = e.total() + last[22] - last[13] - last[15];
+          deallog << "  damping_dissipation / W = " << last.back() / W
+                  << std::endl;
+          deallog << "  (E + dissipated - contact work) / W = " << ledger / W
+                  << ", within 1 % of 1: "
+                  << check(std::abs(ledger / W - 1) < 0.01) << std::endl;
+        }
+    }
+}
