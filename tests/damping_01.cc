@@ -7,8 +7,11 @@
 // u(y) = rho g (H y - y^2 / 2) / E', so with d = rho g H^2 / (3 E') the
 // centre of mass of the pair sinks by d, that of the lower box by 5/8 d and
 // that of the upper box by 11/8 d; the strain energy is half the work of
-// gravity, s = M g d / 2, and the rest, M g d / 2, is dissipated (the
-// ledger: s + dissipated_energy = W to the printed fraction). Viscous
+// gravity, s = M g d / 2, and the rest, M g d / 2, is dissipated: the
+// gravity_work column equals W from the centres of mass, and the
+// energy_balance column (E + dissipated - contact and gravity work - E0,
+// over the largest E) closes to 1.2 % explicit (measured 1.04 %) and
+// 0.1 % implicit (0.05 %). Viscous
 // damping (c = 200 1/s, near critical for the first mode), explicit and
 // implicit (theta = 1/2, 10 dt_exp); the remaining kinetic energy is below
 // 1e-6 M g d.
@@ -76,17 +79,17 @@ main(int argc, char **argv)
       deallog << "  strain energy / W = " << e.strain / W
               << ", within 3 % of 1/2: "
               << check(std::abs(e.strain / W / 0.5 - 1) < 0.03) << std::endl;
-      if (!rows.empty())
-        {
-          const std::vector<double> &last = rows.back();
-          // dissipated_energy, normal_contact_work, bond_work (1-based 23,
-          // 14, 16), damping_dissipation (the last column).
-          const double ledger = e.total() + last[22] - last[13] - last[15];
-          deallog << "  damping_dissipation / W = " << last.back() / W
-                  << std::endl;
-          deallog << "  (E + dissipated - contact work) / W = " << ledger / W
-                  << ", within 1 % of 1: "
-                  << check(std::abs(ledger / W - 1) < 0.01) << std::endl;
-        }
+      AssertThrow(!rows.empty(), ExcMessage("no statistics rows read"));
+      const std::vector<double> &last = rows.back();
+      // damping_dissipation and gravity_work are the last two columns,
+      // energy_balance the 24th.
+      deallog << "  damping_dissipation / W = " << last[last.size() - 2] / W
+              << std::endl;
+      deallog << "  gravity_work column / W = 1 to 1e-9: "
+              << check(std::abs(last.back() / W - 1) < 1e-9) << std::endl;
+      const double balance_bound = integrator == "explicit" ? 0.012 : 0.001;
+      deallog << "  energy_balance = " << last[23] << ", below "
+              << balance_bound << ": "
+              << check(std::abs(last[23]) < balance_bound) << std::endl;
     }
 }

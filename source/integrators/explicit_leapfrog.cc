@@ -88,8 +88,11 @@ namespace gmpm
                                       grain->new_velocity());
       }
 
-    report.lumped_mass_dissipation =
-      transfer.grid_to_particles(dt, 1., grains).lumped_mass_decrement;
+    const typename ParticleGridTransfer<dim>::TransferEnergy energy =
+      transfer.grid_to_particles(dt, 1., grains);
+    report.lumped_mass_dissipation = energy.lumped_mass_decrement;
+    report.gravity_work =
+      gravity_work(body_force, prescribed_motion, energy.mass_displacement);
     return report;
   }
 

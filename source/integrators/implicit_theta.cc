@@ -1,5 +1,6 @@
 #include <gmpm/integrators/implicit_theta.h>
 #include <gmpm/integrators/theta_residual.h>
+#include <gmpm/integrators/trial_momentum.h>
 
 #include <cmath>
 #include <memory>
@@ -108,8 +109,10 @@ namespace gmpm
     report.theta_dissipation =
       (theta - 0.5) * (energy.grid_velocity_change + report.theta_dissipation);
     report.lumped_mass_dissipation = energy.lumped_mass_decrement;
-    report.solver                  = totals;
-    report.failed_attempts         = std::move(failed_attempts);
+    report.gravity_work =
+      gravity_work(body_force, prescribed_motion, energy.mass_displacement);
+    report.solver          = totals;
+    report.failed_attempts = std::move(failed_attempts);
     return report;
   }
 

@@ -62,6 +62,20 @@ namespace gmpm
   }
 
 
+  template <int dim>
+  double
+  gravity_work(const BodyForce<dim>              &body_force,
+               const PrescribedMotion<dim>       &prescribed_motion,
+               const std::vector<Tensor<1, dim>> &mass_displacement)
+  {
+    double work = 0;
+    for (unsigned int g = 0; g < mass_displacement.size(); ++g)
+      if (!prescribed_motion.is_driven(g))
+        work += body_force.gravity * mass_displacement[g];
+    return work;
+  }
+
+
   template StepReport
   corrected_trial_momentum<2>(const double,
                               const BodyForce<2> &,
@@ -84,4 +98,12 @@ namespace gmpm
                               ContactDecisions *,
                               TimerOutput *,
                               const bool);
+  template double
+  gravity_work<2>(const BodyForce<2> &,
+                  const PrescribedMotion<2> &,
+                  const std::vector<Tensor<1, 2>> &);
+  template double
+  gravity_work<3>(const BodyForce<3> &,
+                  const PrescribedMotion<3> &,
+                  const std::vector<Tensor<1, 3>> &);
 } // namespace gmpm

@@ -85,10 +85,10 @@ namespace gmpm
                          "damping_dissipation (J; J/m)"});
       columns.push_back(
         {"energy_balance",
-         "(E + dissipated_energy - normal_contact_work - bond_work - E^0) "
-         "/ E_s: zero if Eq. (85) and the work of the normal and bond "
-         "corrections account for every change of E; E_s as for "
-         "relative_energy_change (-)"});
+         "(E + dissipated_energy - normal_contact_work - bond_work - "
+         "gravity_work - E^0) / E_s: zero if Eq. (85), the work of the "
+         "normal and bond corrections and that of gravity account for "
+         "every change of E; E_s as for relative_energy_change (-)"});
       columns.push_back(
         {"newton_iterations",
          "Newton iterations of the step leading to this row (all attempts)"});
@@ -120,6 +120,10 @@ namespace gmpm
          "energy removed by the artificial damping so far (Time "
          "integration/Damping), >= 0 (J; J/m); included in "
          "dissipated_energy"});
+      columns.push_back(
+        {"gravity_work",
+         "work of gravity on the grains that are not driven so far, "
+         "g . sum_p m_p (x_p - x_p^0) (J; J/m); in energy_balance"});
       return columns;
     }
   } // namespace
@@ -271,10 +275,12 @@ namespace gmpm
     row.push_back(lumped_mass_dissipation);
     row.push_back(dissipated);
     // sums[2], sums[4]: work of the normal and bond corrections so far.
-    row.push_back(energy_scale > 0 ?
-                    (E + dissipated - sums[2] - sums[4] - initial_energy) /
-                      energy_scale :
-                    0.);
+    const double gravity_work =
+      Utilities::MPI::sum(accumulated_gravity_work, communicator);
+    row.push_back(energy_scale > 0 ? (E + dissipated - sums[2] - sums[4] -
+                                      gravity_work - initial_energy) /
+                                       energy_scale :
+                                     0.);
     row.push_back(report.solver.newton_iterations);
     row.push_back(report.solver.linear_iterations);
     row.push_back(report.solver.residual_evaluations);
@@ -286,6 +292,7 @@ namespace gmpm
     row.push_back(stress.maximum());
     row.push_back(stress.fraction_above_threshold());
     row.push_back(damping_dissipation);
+    row.push_back(gravity_work);
     return row;
   }
 
@@ -420,6 +427,7 @@ namespace gmpm
     accumulated_lumped_mass_dissipation = 0;
     accumulated_plastic_dissipation     = 0;
     accumulated_damping_dissipation     = 0;
+    accumulated_gravity_work            = 0;
     n_frames                            = 0;
     accumulated_histogram.reset();
     time_step_limit = std::numeric_limits<double>::infinity();
@@ -483,6 +491,7 @@ namespace gmpm
     accumulated_lumped_mass_dissipation += report.lumped_mass_dissipation;
     accumulated_plastic_dissipation += report.plastic_dissipation;
     accumulated_damping_dissipation += report.damping_dissipation;
+    accumulated_gravity_work += report.gravity_work;
     summary.newton_iterations += report.solver.newton_iterations;
     summary.linear_iterations += report.solver.linear_iterations;
     summary.residual_evaluations += report.solver.residual_evaluations;

@@ -297,9 +297,10 @@ namespace gmpm
       }
 
     TransferEnergy energy;
-    auto          &handler = points.handler();
-    unsigned int   j       = 0;
-    std::string    failure;
+    energy.mass_displacement.resize(grains.size());
+    auto        &handler = points.handler();
+    unsigned int j       = 0;
+    std::string  failure;
     for (auto particle = handler.begin(); particle != handler.end();
          ++particle, ++j)
       {
@@ -336,6 +337,7 @@ namespace gmpm
           c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
         particle->set_location(
           grid.wrap(particle->get_location() + dt * x_velocity)); // Eq. (42)
+        energy.mass_displacement[c.grain] += m_p * dt * x_velocity;
       }
     // Stop on every rank, with the output so far, rather than drop the
     // point silently.

@@ -31,6 +31,9 @@ namespace gmpm
     /** Work removed by the artificial damping (Time integration/Damping),
      *  >= 0 (J; J/m). */
     double damping_dissipation = 0;
+    /** Work of gravity on the grains that are not driven, g . sum_p m_p
+     *  (x_p^1 - x_p^0) (J; J/m). */
+    double gravity_work = 0;
     /** Newton-Krylov totals over all attempts (implicit only). */
     solvers::SolveReport solver;
     /** An attempt whose failure halved dt (Section 8.2). */

@@ -47,6 +47,17 @@ namespace gmpm
     ContactDecisions                              *decisions,
     TimerOutput                                   *timer,
     const bool                                     from_new_momentum = false);
+
+  /**
+   * The work of gravity in a step, g . sum_g D_g over the grains that are
+   * not driven, with D_g = @p mass_displacement[g] = sum_p m_p dx_p of the
+   * grain's points (ParticleGridTransfer::TransferEnergy).
+   */
+  template <int dim>
+  double
+  gravity_work(const BodyForce<dim>              &body_force,
+               const PrescribedMotion<dim>       &prescribed_motion,
+               const std::vector<Tensor<1, dim>> &mass_displacement);
 } // namespace gmpm
 
 #endif

@@ -149,6 +149,8 @@ namespace gmpm
     double accumulated_plastic_dissipation;
     /** This rank's work of the artificial damping so far. */
     double accumulated_damping_dissipation;
+    /** This rank's work of gravity so far. */
+    double accumulated_gravity_work;
     /** VTU frames written so far; numbers the histogram files. */
     unsigned int n_frames;
     /** Histogram summed over the frames in the accumulation window. */

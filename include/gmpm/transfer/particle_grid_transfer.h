@@ -109,6 +109,10 @@ namespace gmpm
       double grid_velocity_change = 0;
       /** -L of Eq. (84): the lumped-mass decrement, >= 0. */
       double lumped_mass_decrement = 0;
+      /** Per grain, sum_p m_p (x_p^1 - x_p^0) before any periodic wrap
+       *  (kg m; kg in 2D); the work of gravity g on the grain is g times
+       *  it. */
+      std::vector<Tensor<1, dim>> mass_displacement;
     };
 
     /**
