@@ -45,7 +45,6 @@ namespace gmpm
     get_dataset_names() const override;
 
   private:
-
     std::vector<
       std::tuple<unsigned int,
                  unsigned int,
