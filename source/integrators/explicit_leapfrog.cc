@@ -62,10 +62,7 @@ namespace gmpm
     walls.set_time(time + dt);
     prescribed_motion.set_time(time + dt);
     const double plastic_dissipation =
-      transfer
-        .internal_force(
-          dt, 1., ParticleGridTransfer<dim>::GridVelocity::trial, true, grains)
-        .plastic_dissipation;
+      transfer.internal_force(dt, 1., true, grains).plastic_dissipation;
 
     StepReport report = corrected_trial_momentum(dt,
                                                  body_force,

@@ -76,8 +76,7 @@ namespace gmpm
   {
     using Evaluation = typename GrainContact<dim>::Evaluation;
     set_trial_velocity(x);
-    transfer.internal_force(
-      dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, false, grains);
+    transfer.internal_force(dt, theta, false, grains);
     const bool perturbed =
       kind == Residual::linearized || kind == Residual::simplified;
     decisions.start(perturbed ? ContactDecisions::Mode::replay :
@@ -188,8 +187,7 @@ namespace gmpm
   ThetaResidual<dim>::commit(const std::vector<double> &x)
   {
     set_trial_velocity(x.data());
-    const auto work = transfer.internal_force(
-      dt, theta, ParticleGridTransfer<dim>::GridVelocity::trial, true, grains);
+    const auto work = transfer.internal_force(dt, theta, true, grains);
     StepReport report =
       corrected_trial_momentum(theta * dt,
                                body_force,

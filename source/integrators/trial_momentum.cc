@@ -27,13 +27,14 @@ namespace gmpm
         const auto      &p     = from_new_momentum ? p1 : grain.momentum();
         const auto      &f     = grain.force();
         const auto      &v     = grain.new_velocity();
+        const bool       damp  = damped && !prescribed_motion.is_driven(g);
         // Eqs. (41), (47) with f = 0. Owned DoFs are numbered node by node,
         // components consecutively.
         for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
           {
             const double m_i = m.local_element(i);
             double f_i = f.local_element(i) + m_i * body_force.gravity[i % dim];
-            if (damped && !prescribed_motion.is_driven(g))
+            if (damp)
               {
                 const double v_i = v.local_element(i);
                 const double f_d = body_force.damping_force(m_i, v_i);

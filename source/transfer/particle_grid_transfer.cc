@@ -187,11 +187,10 @@ namespace gmpm
 
   template <int dim>
   typename ParticleGridTransfer<dim>::InternalWork
-  ParticleGridTransfer<dim>::internal_force(const double       dt,
-                                            const double       theta,
-                                            const GridVelocity field,
-                                            const bool         commit,
-                                            Grains            &grains)
+  ParticleGridTransfer<dim>::internal_force(const double dt,
+                                            const double theta,
+                                            const bool   commit,
+                                            Grains      &grains)
   {
     using PP = PointProperties<dim>;
     std::vector<const double *>             velocity(grains.size());
@@ -205,9 +204,7 @@ namespace gmpm
         material[g]        = materials[grain_material[g]].get();
         n_state[g]         = material[g]->n_state_variables();
         max_state          = std::max(max_state, n_state[g]);
-        velocity[g]        = field == GridVelocity::current ?
-                               grains[g]->velocity().begin() :
-                               grains[g]->new_velocity().begin();
+        velocity[g]        = grains[g]->new_velocity().begin();
         grains[g]->force() = 0;
         force[g]           = grains[g]->force().begin();
         if (grains[g]->has_stress())

@@ -62,23 +62,15 @@ namespace gmpm
     double
     max_strain_rate(const Grains &grains) const;
 
-    /** Which grid velocity drives internal_force(). */
-    enum class GridVelocity
-    {
-      /** velocity(): v^0 (explicit step). */
-      current,
-      /** new_velocity(): a trial v^theta (implicit step). */
-      trial
-    };
-
     /**
      * Internal force f_gi = -sum_p grad_pi . sigma_p^theta V_p^theta, the
      * first term of Eqs. (41) and (47), summed over ranks into each
-     * grain's force(): the strain increment (38) from the grid velocity
-     * @p field over @p dt, the volume (39) and stress (40) at level 1, and
-     * sigma^theta = theta sigma^1 + (1 - theta) sigma^0 (likewise V). With
-     * theta = 1 and the current velocity this is the explicit update
-     * (44)-(46). Bonds get the mass-weighted nodal stress of sigma^theta.
+     * grain's force(): the strain increment (38) from each grain's
+     * new_velocity() over @p dt, the volume (39) and stress (40) at level
+     * 1, and sigma^theta = theta sigma^1 + (1 - theta) sigma^0 (likewise
+     * V). With theta = 1 and the constrained v^0 in new_velocity() this is
+     * the explicit update (44)-(46). Bonds get the mass-weighted nodal stress
+     * of sigma^theta.
      *
      * With @p commit the points take e^1, V^1, sigma^1 and the material
      * state at level 1, and the result holds this rank's work sums;
@@ -96,11 +88,10 @@ namespace gmpm
     };
 
     InternalWork
-    internal_force(const double       dt,
-                   const double       theta,
-                   const GridVelocity field,
-                   const bool         commit,
-                   Grains            &grains);
+    internal_force(const double dt,
+                   const double theta,
+                   const bool   commit,
+                   Grains      &grains);
 
     /** What grid_to_particles() measured for Eq. (85), on this rank. */
     struct TransferEnergy
