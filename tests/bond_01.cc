@@ -16,13 +16,15 @@
 // break, later for the stronger bond (the traction has to rise further),
 // and the boxes then separate by more than v t.
 
+#include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/point_properties.h>
 #include <gmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <sstream>
 
-#include "grain_states.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 namespace
@@ -92,11 +94,11 @@ end
     prm.read("bond_01.prm");
     gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
     simulator.initialize();
-    const auto s0 = grain_states(simulator, 2);
+    const auto s0 = gmpm::measure_grain_motion(simulator.material_points(), 2);
 
     // Angular momentum and moment of inertia about the centre of mass.
     const Tensor<1, 2> x_cm =
-      (s0[0].mass * s0[0].centroid + s0[1].mass * s0[1].centroid) /
+      (s0[0].mass * s0[0].centre_of_mass + s0[1].mass * s0[1].centre_of_mass) /
       (s0[0].mass + s0[1].mass);
     std::vector<double> local(2, 0.), sums(2);
     for (const auto &p : simulator.material_points().handler())
@@ -110,7 +112,7 @@ end
       }
     Utilities::MPI::sum(local, MPI_COMM_WORLD, sums);
     const double       angle  = sums[0] / sums[1] * end_time;
-    const Tensor<1, 2> offset = s0[0].centroid - s0[1].centroid;
+    const Tensor<1, 2> offset = s0[0].centre_of_mass - s0[1].centre_of_mass;
 
     double max_momentum = 0;
     do
@@ -118,22 +120,22 @@ end
         std::max(max_momentum,
                  simulator.energy_balance().momentum.norm() / (s0[0].mass * v));
     while (simulator.advance());
-    const auto s1 = grain_states(simulator, 2);
+    const auto s1 = gmpm::measure_grain_motion(simulator.material_points(), 2);
 
     Outcome outcome;
-    outcome.gap_change = (s1[1].centroid[0] - s1[0].centroid[0]) -
-                         (s0[1].centroid[0] - s0[0].centroid[0]);
-    outcome.slip = (s1[0].centroid[1] - s1[1].centroid[1]) -
-                   (s0[0].centroid[1] - s0[1].centroid[1]);
+    outcome.gap_change = (s1[1].centre_of_mass[0] - s1[0].centre_of_mass[0]) -
+                         (s0[1].centre_of_mass[0] - s0[0].centre_of_mass[0]);
+    outcome.slip = (s1[0].centre_of_mass[1] - s1[1].centre_of_mass[1]) -
+                   (s0[0].centre_of_mass[1] - s0[1].centre_of_mass[1]);
     outcome.rigid_slip =
       std::sin(angle) * offset[0] + (std::cos(angle) - 1) * offset[1];
     outcome.momentum    = max_momentum;
     outcome.debond_time = -1;
-    const auto rows     = read_statistics("bond_01_output/statistics");
-    for (const auto &row : rows)
-      if (row[17] > 0 && outcome.debond_time < 0)
-        outcome.debond_time = row[1];
-    outcome.bonded_pairs = rows.empty() ? 0 : rows.back()[16];
+    const StatisticsTable statistics("bond_01_output/statistics");
+    for (unsigned int r = 0; r < statistics.size(); ++r)
+      if (statistics.at(r, "debonded_pairs") > 0 && outcome.debond_time < 0)
+        outcome.debond_time = statistics.at(r, "time");
+    outcome.bonded_pairs = statistics.back("bonded_pairs");
     return outcome;
   }
 } // namespace
@@ -143,8 +145,7 @@ int
 main(int argc, char **argv)
 {
   MPILogInit   log(argc, argv);
-  const bool   root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  const double T    = 0.05;
+  const double T = 0.05;
 
   // sigma* = rho c_P v with rho = 1000, K = E / (3 (1 - 2 nu)) and
   // mu = E / (2 (1 + nu)).
@@ -160,16 +161,14 @@ main(int argc, char **argv)
           << check(free.slip > 0.99 * v * 0.5) << std::endl;
   deallog << "shear, bonded: |total momentum - m v| < 1e-12 m v: "
           << check(std::abs(stuck.momentum - 1) < 1e-12) << std::endl;
-  if (root)
-    deallog << "shear, bonded: one bonded pair at the end: "
-            << check(stuck.bonded_pairs == 1 && stuck.debond_time < 0)
-            << std::endl;
+  deallog << "shear, bonded: one bonded pair at the end: "
+          << check(stuck.bonded_pairs == 1 && stuck.debond_time < 0)
+          << std::endl;
 
   const Outcome holds = run(1.5 * sigma_star, false);
-  if (root)
-    deallog << "pull, sigma_bond = 1.5 sigma*: never debonds: "
-            << check(holds.debond_time < 0 && holds.bonded_pairs == 1)
-            << std::endl;
+  deallog << "pull, sigma_bond = 1.5 sigma*: never debonds: "
+          << check(holds.debond_time < 0 && holds.bonded_pairs == 1)
+          << std::endl;
   deallog << "pull, sigma_bond = 1.5 sigma*: |gap change| < v t / 2: "
           << check(std::abs(holds.gap_change) < 0.5 * v * T) << std::endl;
 
@@ -177,15 +176,12 @@ main(int argc, char **argv)
   for (const double fraction : {0.25, 0.5, 0.75})
     {
       const Outcome breaks = run(fraction * sigma_star, false);
-      if (root)
-        {
-          deallog << "pull, sigma_bond = " << fraction
-                  << " sigma*: debonds, after the previous weaker bond: "
-                  << check(breaks.debond_time > previous &&
-                           breaks.bonded_pairs == 0)
-                  << std::endl;
-          previous = breaks.debond_time;
-        }
+      deallog << "pull, sigma_bond = " << fraction
+              << " sigma*: debonds, after the previous weaker bond: "
+              << check(breaks.debond_time > previous &&
+                       breaks.bonded_pairs == 0)
+              << std::endl;
+      previous = breaks.debond_time;
       deallog << "pull, sigma_bond = " << fraction
               << " sigma*: the boxes separate (gap grows > v t): "
               << check(breaks.gap_change > v * T) << std::endl;

@@ -16,8 +16,8 @@
 
 #include <sstream>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 namespace
@@ -102,10 +102,10 @@ main(int argc, char **argv)
           last_kinetic  = e.particle_kinetic;
           previous_time = simulator.current_time();
         }
-      const double E1   = simulator.energy_balance().total();
-      const auto   rows = read_statistics(name + "/statistics");
+      const double          E1 = simulator.energy_balance().total();
+      const StatisticsTable statistics(name + "/statistics");
       deallog << integrator << ":" << std::endl;
-      deallog << "  rows read: " << check(rows.size() > 50) << std::endl;
+      deallog << "  rows read: " << check(statistics.size() > 50) << std::endl;
       deallog << "  max E / E0 = " << max_energy / E0
               << ", at most 1.01: " << check(max_energy <= 1.01 * E0)
               << std::endl;
@@ -115,6 +115,6 @@ main(int argc, char **argv)
               << std::endl;
       deallog << "  E(4 T) / E0 = " << E1 / E0 << std::endl;
       deallog << "  bonded pairs at the end: "
-              << (rows.empty() ? -1. : rows.back()[16]) << std::endl;
+              << statistics.back("bonded_pairs") << std::endl;
     }
 }

@@ -5,12 +5,14 @@
 // normal correction does no work, Eq. (79), to round-off; with it the
 // correction only dissipates (work <= 0 when V_f <= 1).
 
+#include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/point_properties.h>
 #include <gmpm/simulator/simulator.h>
 
 #include <sstream>
 
-#include "grain_states.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 namespace
@@ -65,16 +67,17 @@ end
     prm.read("contact_01.prm");
     gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
     simulator.initialize();
-    const double R  = 0.15;
-    const double h  = prm.geometry.cell_size()[0];
-    const auto   s0 = grain_states(simulator, 2);
+    const double R = 0.15;
+    const double h = prm.geometry.cell_size()[0];
+    const auto s0  = gmpm::measure_grain_motion(simulator.material_points(), 2);
     const double E0 = simulator.energy_balance().total();
 
     double max_momentum = 0, min_distance = 1e300;
     bool   touched = false;
     do
       {
-        const auto s = grain_states(simulator, 2);
+        const auto s =
+          gmpm::measure_grain_motion(simulator.material_points(), 2);
         max_momentum =
           std::max(max_momentum, (s[0].momentum + s[1].momentum).norm());
         double local_min = 1e300;
@@ -83,18 +86,18 @@ end
             const unsigned int g = p.get_properties()[PP::grain];
             local_min =
               std::min(local_min,
-                       (p.get_location() - Point<2>(s[1 - g].centroid)).norm());
+                       (p.get_location() - s[1 - g].centre_of_mass).norm());
           }
         min_distance = std::min(min_distance,
                                 Utilities::MPI::min(local_min, MPI_COMM_WORLD));
         touched      = touched || s[0].momentum[0] < 0.99 * s0[0].momentum[0];
     } while (simulator.advance());
-    const auto s1 = grain_states(simulator, 2);
+    const auto s1 = gmpm::measure_grain_motion(simulator.material_points(), 2);
 
     // The last statistics row holds the accumulated normal contact work.
-    const auto   rows = read_statistics("contact_01_output/statistics");
-    const double contact_nodes = rows.empty() ? -1 : rows.back()[12];
-    const double normal_work   = rows.empty() ? 0 : rows.back()[13];
+    const StatisticsTable statistics("contact_01_output/statistics");
+    const double          contact_nodes = statistics.back("contact_nodes");
+    const double          normal_work = statistics.back("normal_contact_work");
 
     deallog << "volume weighting " << (volume_weighting ? "on" : "off") << ":"
             << std::endl;
@@ -105,19 +108,17 @@ end
             << check(min_distance > R - 0.5 * h) << std::endl;
     deallog << "  moving apart at the end: "
             << check(s1[0].momentum[0] < 0 && s1[1].momentum[0] > 0 &&
-                     (s1[1].centroid - s1[0].centroid).norm() > 2 * R)
+                     (s1[1].centre_of_mass - s1[0].centre_of_mass).norm() >
+                       2 * R)
             << std::endl;
-    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-      {
-        deallog << "  no contact nodes at the end: "
-                << check(contact_nodes == 0) << std::endl;
-        if (volume_weighting)
-          deallog << "  normal contact work <= 0: " << check(normal_work <= 0)
-                  << std::endl;
-        else
-          deallog << "  |normal contact work| < 1e-12 E0: "
-                  << check(std::abs(normal_work) < 1e-12 * E0) << std::endl;
-      }
+    deallog << "  no contact nodes at the end: " << check(contact_nodes == 0)
+            << std::endl;
+    if (volume_weighting)
+      deallog << "  normal contact work <= 0: " << check(normal_work <= 0)
+              << std::endl;
+    else
+      deallog << "  |normal contact work| < 1e-12 E0: "
+              << check(std::abs(normal_work) < 1e-12 * E0) << std::endl;
   }
 } // namespace
 

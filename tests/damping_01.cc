@@ -10,8 +10,10 @@
 // gravity, s = M g d / 2, and the rest, M g d / 2, is dissipated: the
 // gravity_work column equals W from the centres of mass, and the
 // energy_balance column (E + dissipated - contact and gravity work - E0,
-// over the largest E) closes to 1.2 % explicit (measured 1.04 %) and
-// 0.1 % implicit (0.05 %). Viscous
+// over the largest E) closes to round-off explicit, where the error of
+// the staggered update is the leapfrog_dissipation column (measured
+// -0.53 % of W: the scheme gains that energy), and to 0.1 % implicit
+// (0.05 %). Viscous
 // damping (c = 200 1/s, near critical for the first mode), explicit and
 // implicit (theta = 1/2, 10 dt_exp); the remaining kinetic energy is below
 // 1e-6 M g d.
@@ -20,8 +22,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 int
@@ -61,10 +63,10 @@ main(int argc, char **argv)
         end[0].centre_of_mass[1] - start[0].centre_of_mass[1];
       const double dy_upper =
         end[1].centre_of_mass[1] - start[1].centre_of_mass[1];
-      const double dy   = (end[0].mass * dy_lower + end[1].mass * dy_upper) / M;
-      const auto   rows = read_statistics(name + "/statistics");
+      const double dy = (end[0].mass * dy_lower + end[1].mass * dy_upper) / M;
+      const StatisticsTable statistics(name + "/statistics");
       deallog << integrator << ":" << std::endl;
-      deallog << "  rows read: " << check(rows.size() > 100) << std::endl;
+      deallog << "  rows read: " << check(statistics.size() > 100) << std::endl;
       deallog << "  sag of the pair / d = " << -dy / d
               << ", within 2 % of 1: " << check(std::abs(-dy / d - 1) < 0.02)
               << std::endl;
@@ -79,17 +81,24 @@ main(int argc, char **argv)
       deallog << "  strain energy / W = " << e.strain / W
               << ", within 3 % of 1/2: "
               << check(std::abs(e.strain / W / 0.5 - 1) < 0.03) << std::endl;
-      AssertThrow(!rows.empty(), ExcMessage("no statistics rows read"));
-      const std::vector<double> &last = rows.back();
-      // damping_dissipation and gravity_work are the last two columns,
-      // energy_balance the 24th.
-      deallog << "  damping_dissipation / W = " << last[last.size() - 2] / W
-              << std::endl;
+      const double damping = statistics.back("damping_dissipation");
+      const double gravity = statistics.back("gravity_work");
+      const double balance = statistics.back("energy_balance");
+      deallog << "  damping_dissipation / W = " << damping / W << std::endl;
       deallog << "  gravity_work column / W = 1 to 1e-9: "
-              << check(std::abs(last.back() / W - 1) < 1e-9) << std::endl;
-      const double balance_bound = integrator == "explicit" ? 0.012 : 0.001;
-      deallog << "  energy_balance = " << last[23] << ", below "
-              << balance_bound << ": "
-              << check(std::abs(last[23]) < balance_bound) << std::endl;
+              << check(std::abs(gravity / W - 1) < 1e-9) << std::endl;
+      if (integrator == "explicit")
+        {
+          // The staggered update's error is booked, so the ledger closes to
+          // round-off; its size is that of the balance before it was.
+          deallog << "  leapfrog_dissipation / W = "
+                  << statistics.back("leapfrog_dissipation") / W << std::endl;
+          deallog << "  |energy_balance| below 1e-12: "
+                  << check(std::abs(balance) < 1e-12) << std::endl;
+        }
+      else
+        deallog << "  energy_balance = " << balance
+                << ", below 0.001: " << check(std::abs(balance) < 0.001)
+                << std::endl;
     }
 }

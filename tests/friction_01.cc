@@ -8,6 +8,7 @@
 
 #include <sstream>
 
+#include "statistics_table.h"
 #include "tests.h"
 
 namespace
@@ -102,36 +103,20 @@ end
                        std::abs(v_end - v0) < 1e-3 * v0)
               << std::endl;
 
-    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-      {
-        std::ifstream in("friction_01_output/statistics");
-        std::string   line, first, last;
-        while (std::getline(in, line))
-          if (!line.empty() && line[0] != '#')
-            (first.empty() ? first : last) = line;
-        auto values = [](const std::string &row) {
-          std::istringstream  s(row);
-          std::vector<double> v;
-          double              x;
-          while (s >> x)
-            v.push_back(x);
-          return v;
-        };
-        const std::vector<double> a = values(first), b = values(last);
-        const double              kinetic_lost = a[3] - b[3];
-        const double              dissipated   = b[14];
-        std::cout << "kinetic energy lost " << kinetic_lost
-                  << ", friction dissipation " << dissipated << std::endl;
-        if (mu > 0)
-          deallog << "  friction dissipation within 10% of the kinetic "
-                     "energy lost: "
-                  << check(std::abs(dissipated - kinetic_lost) <
-                           0.1 * kinetic_lost)
-                  << std::endl;
-        else
-          deallog << "  no friction dissipation: " << check(dissipated == 0)
-                  << std::endl;
-      }
+    const StatisticsTable statistics("friction_01_output/statistics");
+    const double kinetic_lost = statistics.at(0, "particle_kinetic_energy") -
+                                statistics.back("particle_kinetic_energy");
+    const double dissipated = statistics.back("friction_dissipation");
+    std::cout << "kinetic energy lost " << kinetic_lost
+              << ", friction dissipation " << dissipated << std::endl;
+    if (mu > 0)
+      deallog << "  friction dissipation within 10% of the kinetic "
+                 "energy lost: "
+              << check(std::abs(dissipated - kinetic_lost) < 0.1 * kinetic_lost)
+              << std::endl;
+    else
+      deallog << "  no friction dissipation: " << check(dissipated == 0)
+              << std::endl;
   }
 } // namespace
 

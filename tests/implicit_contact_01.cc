@@ -8,10 +8,10 @@
 // E^0 (1 + 1e-6); and the balls rebound: each one's x-momentum changes
 // sign.
 
+#include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "tests.h"
 
 int
@@ -65,8 +65,9 @@ end
   prm.read("implicit_contact_01.prm");
   gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
   simulator.initialize();
-  const double p_ball = std::abs(grain_states(simulator, 2)[0].momentum[0]);
-  const double E0     = simulator.energy_balance().total();
+  const double p_ball = std::abs(
+    gmpm::measure_grain_motion(simulator.material_points(), 2)[0].momentum[0]);
+  const double E0    = simulator.energy_balance().total();
   double       max_p = 0, max_E = 0;
   while (simulator.advance())
     {
@@ -74,7 +75,7 @@ end
       max_p                            = std::max(max_p, e.momentum.norm());
       max_E                            = std::max(max_E, e.total() / E0);
     }
-  const auto end = grain_states(simulator, 2);
+  const auto end = gmpm::measure_grain_motion(simulator.material_points(), 2);
   std::cerr << "max |p| / p_ball = " << max_p / p_ball
             << ", max E/E0 = " << max_E << std::endl;
   // F_scale = V_char sum_p m_p = 2 p_ball, tol = 1e-6.

@@ -8,8 +8,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 int
@@ -38,16 +38,15 @@ main(int argc, char **argv)
     }
   const gmpm::RunSummary summary = simulator.finish();
 
-  const auto         rows    = read_statistics("implicit_energy_01/statistics");
-  const unsigned int impacts = wall_impacts(rows);
-  const double       balance = rows.empty() ? 0 : rows.back()[23];
+  const StatisticsTable statistics("implicit_energy_01/statistics");
+  const unsigned int    impacts = wall_impacts(statistics);
+  const double          balance = statistics.back("energy_balance");
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::cerr << "max E/E0 = " << max_ratio << ", impacts " << impacts
               << ", balance " << balance << std::endl;
   deallog << "reached the end time: "
           << check(std::abs(summary.end_time - 2e-6) < 1e-15) << std::endl;
-  deallog << "wall impacts >= 3: " << check(impacts >= 3 || rows.empty())
-          << std::endl;
+  deallog << "wall impacts >= 3: " << check(impacts >= 3) << std::endl;
   deallog << "E^n <= E^0 (1 + 1e-6) in every step: " << check(bounded)
           << std::endl;
   deallog << "|E + dissipated - E^0| / E^0 < 0.01 at the end: "

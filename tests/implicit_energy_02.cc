@@ -7,8 +7,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 int
@@ -35,12 +35,11 @@ main(int argc, char **argv)
     }
   simulator.finish();
 
-  const auto         rows    = read_statistics("implicit_energy_02/statistics");
-  const unsigned int impacts = wall_impacts(rows);
-  deallog << "wall impacts >= 3: " << check(impacts >= 3 || rows.empty())
-          << std::endl;
+  const StatisticsTable statistics("implicit_energy_02/statistics");
+  const unsigned int    impacts = wall_impacts(statistics);
+  deallog << "wall impacts >= 3: " << check(impacts >= 3) << std::endl;
   deallog << "E^n <= E^n-1 in every step: " << check(decreasing) << std::endl;
   deallog << "energy lost: " << check(previous < E0) << std::endl;
   deallog << "theta dissipation > 0: "
-          << check(rows.empty() || rows.back()[20] > 0) << std::endl;
+          << check(statistics.back("theta_dissipation") > 0) << std::endl;
 }

@@ -9,8 +9,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 int
@@ -30,16 +30,17 @@ main(int argc, char **argv)
 
   const double dt_exp =
     0.25 * (1.38006e-4 / 17) / std::sqrt((11.36e9 + 4. / 3 * 7.48e9) / 1900);
-  const auto   rows      = read_statistics("implicit_halving_01/statistics");
-  const bool   converged = all_steps_converged(rows, 1e-6);
-  bool         halved_shorter = true;
-  unsigned int halvings       = 0;
-  for (unsigned int r = 1; r < rows.size(); ++r)
+  const StatisticsTable statistics("implicit_halving_01/statistics");
+  const bool            converged      = all_steps_converged(statistics, 1e-6);
+  bool                  halved_shorter = true;
+  unsigned int          halvings       = 0;
+  for (unsigned int r = 1; r < statistics.size(); ++r)
     {
-      halvings += rows[r][28];
-      if (rows[r][28] > 0)
-        halved_shorter = halved_shorter &&
-                         rows[r][2] <= 2.5 * dt_exp / std::pow(2, rows[r][28]);
+      const double n = statistics.at(r, "dt_halvings");
+      halvings += n;
+      if (n > 0)
+        halved_shorter = halved_shorter && statistics.at(r, "dt") <=
+                                             2.5 * dt_exp / std::pow(2, n);
     }
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::cerr << "halvings " << halvings << std::endl;
@@ -47,7 +48,7 @@ main(int argc, char **argv)
           << check(std::abs(summary.end_time - 2.5e-7) < 1e-18) << std::endl;
   deallog << "dt was halved: " << check(summary.halvings > 0) << std::endl;
   deallog << "statistics count the same halvings: "
-          << check(rows.empty() || halvings == summary.halvings) << std::endl;
+          << check(halvings == summary.halvings) << std::endl;
   deallog << "every step converged: " << check(converged) << std::endl;
   deallog << "halved steps are shorter: " << check(halved_shorter) << std::endl;
 }

@@ -11,8 +11,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 namespace
@@ -83,12 +83,12 @@ main(int argc, char **argv)
                              (simulator.energy_balance().momentum - P0).norm());
       const auto motion =
         gmpm::measure_grain_motion(simulator.material_points(), 2);
-      const auto   rows          = read_statistics(name + "/statistics");
-      unsigned int contact_steps = 0;
-      for (unsigned int i = 1; i < rows.size(); ++i)
-        contact_steps += rows[i][12] > 0;
+      const StatisticsTable statistics(name + "/statistics");
+      unsigned int          contact_steps = 0;
+      for (unsigned int i = 1; i < statistics.size(); ++i)
+        contact_steps += statistics.at(i, "contact_nodes") > 0;
       deallog << "tolerance " << tolerance << ":" << std::endl;
-      deallog << "  rows read: " << check(rows.size() > 50) << std::endl;
+      deallog << "  rows read: " << check(statistics.size() > 50) << std::endl;
       deallog << "  the disks touched: " << check(contact_steps > 0)
               << std::endl;
       deallog << "  small disk deflected (|v_y| > 0.1 m/s): "

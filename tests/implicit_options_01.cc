@@ -8,8 +8,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 int
@@ -38,10 +38,10 @@ main(int argc, char **argv)
       while (simulator.advance())
         bounded =
           bounded && simulator.energy_balance().total() <= E0 * (1 + 1e-6);
-      const gmpm::RunSummary summary   = simulator.finish();
-      const auto             rows      = read_statistics(name + "/statistics");
-      const bool             converged = all_steps_converged(rows, 1e-6);
-      const double           balance   = rows.empty() ? 0 : rows.back()[23];
+      const gmpm::RunSummary summary = simulator.finish();
+      const StatisticsTable  statistics(name + "/statistics");
+      const bool             converged = all_steps_converged(statistics, 1e-6);
+      const double           balance   = statistics.back("energy_balance");
       deallog << title << ": end reached "
               << check(std::abs(summary.end_time - 5e-7) < 1e-18)
               << ", converged " << check(converged) << ", E bounded "

@@ -6,12 +6,13 @@
 // from the wall is not attached and stays at rest. With a plain
 // frictionless wall sliding the same way the box does not move at all.
 
+#include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/point_properties.h>
 #include <gmpm/simulator/simulator.h>
 
 #include <sstream>
 
-#include "grain_states.h"
 #include "tests.h"
 
 namespace
@@ -77,7 +78,9 @@ end
     gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
     simulator.initialize();
 
-    const double y0 = grain_states(simulator, 2)[0].centroid[1];
+    const double y0 =
+      gmpm::measure_grain_motion(simulator.material_points(), 2)[0]
+        .centre_of_mass[1];
     while (simulator.advance())
       ;
     double velocity_error = 0, other_speed = 0;
@@ -92,7 +95,9 @@ end
           other_speed = std::max(other_speed, v.norm());
       }
     return {Utilities::MPI::max(velocity_error, MPI_COMM_WORLD),
-            grain_states(simulator, 2)[0].centroid[1] - y0,
+            gmpm::measure_grain_motion(simulator.material_points(), 2)[0]
+                .centre_of_mass[1] -
+              y0,
             Utilities::MPI::max(other_speed, MPI_COMM_WORLD)};
   }
 } // namespace

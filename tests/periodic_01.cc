@@ -6,11 +6,29 @@
 // nothing, also where the grid fields wrap), and at the end the disk is
 // whole again at its start position moved by v t minus one domain length.
 
+#include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/point_properties.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
+#include <vector>
+
 #include "tests.h"
+
+namespace
+{
+  /** The number of material points of each of @p n grains, over all ranks. */
+  std::vector<unsigned long long>
+  points_per_grain(const gmpm::MaterialPoints<2> &points, const unsigned int n)
+  {
+    std::vector<unsigned long long> count(n, 0);
+    for (const auto &p : points.handler())
+      ++count[static_cast<unsigned int>(
+        p.get_properties()[gmpm::PointProperties<2>::grain])];
+    Utilities::MPI::sum(count, MPI_COMM_WORLD, count);
+    return count;
+  }
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -58,13 +76,16 @@ end
   simulator.initialize();
 
   const Tensor<1, 2> v({1., 1.});
-  const auto         s0  = grain_states(simulator, 1)[0];
+  const auto s0 = gmpm::measure_grain_motion(simulator.material_points(), 1)[0];
+  const unsigned long long n0 =
+    points_per_grain(simulator.material_points(), 1)[0];
   double max_mass_change = 0, max_momentum_change = 0, max_velocity_error = 0;
   double min_y = 1, max_y = 0;
   bool   points_inside = true;
   do
     {
-      const auto s = grain_states(simulator, 1)[0];
+      const auto s =
+        gmpm::measure_grain_motion(simulator.material_points(), 1)[0];
       max_mass_change =
         std::max(max_mass_change, std::abs(s.mass - s0.mass) / s0.mass);
       max_momentum_change =
@@ -86,18 +107,18 @@ end
       max_velocity_error =
         std::max(max_velocity_error,
                  Utilities::MPI::max(local_error, MPI_COMM_WORLD));
-      if (s.n_points != s0.n_points)
+      if (points_per_grain(simulator.material_points(), 1)[0] != n0)
         points_inside = false;
   } while (simulator.advance());
   points_inside = Utilities::MPI::min(points_inside ? 1 : 0, MPI_COMM_WORLD);
   min_y         = Utilities::MPI::min(min_y, MPI_COMM_WORLD);
   max_y         = Utilities::MPI::max(max_y, MPI_COMM_WORLD);
 
-  const auto         s1 = grain_states(simulator, 1)[0];
+  const auto s1 = gmpm::measure_grain_motion(simulator.material_points(), 1)[0];
   const Tensor<1, 2> expected =
-    s0.centroid + simulator.current_time() * v - Tensor<1, 2>({1., 1.});
+    s0.centre_of_mass + simulator.current_time() * v - Tensor<1, 2>({1., 1.});
 
-  deallog << "points of the disk: " << s0.n_points << std::endl;
+  deallog << "points of the disk: " << n0 << std::endl;
   deallog << "the disk spanned both sides at some step: "
           << check(min_y < 0.05 && max_y > 0.95) << std::endl;
   deallog << "all points inside the domain, none lost, every step: "
@@ -113,5 +134,5 @@ end
                    1e-20 * simulator.energy_balance().particle_kinetic)
           << std::endl;
   deallog << "centroid at start + v t - (1, 1) within 1e-10: "
-          << check((s1.centroid - expected).norm() < 1e-10) << std::endl;
+          << check((s1.centre_of_mass - expected).norm() < 1e-10) << std::endl;
 }

@@ -15,8 +15,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 namespace
@@ -39,22 +39,26 @@ namespace
     gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
     simulator.run();
 
-    const auto   rows     = read_statistics(name + "/statistics");
-    const double bound    = 2. / std::sqrt(3.) * 300e6;
-    bool         monotone = true, bounded = true;
-    double       max_balance = 0;
-    for (unsigned int r = 0; r < rows.size(); ++r)
+    const StatisticsTable statistics(name + "/statistics");
+    const double          bound    = 2. / std::sqrt(3.) * 300e6;
+    bool                  monotone = true, bounded = true;
+    double                max_balance = 0;
+    for (unsigned int r = 0; r < statistics.size(); ++r)
       {
-        max_balance = std::max(max_balance, std::abs(rows[r][23]));
-        bounded     = bounded && rows[r][31] <= bound * (1 + 1e-9);
+        max_balance =
+          std::max(max_balance, std::abs(statistics.at(r, "energy_balance")));
+        bounded = bounded && statistics.at(r, "max_stress_difference") <=
+                               bound * (1 + 1e-9);
         if (r > 0)
-          monotone = monotone && rows[r][29] >= rows[r - 1][29];
+          monotone = monotone && statistics.at(r, "plastic_dissipation") >=
+                                   statistics.at(r - 1, "plastic_dissipation");
       }
-    const double plastic = rows.empty() ? 0 : rows.back()[29];
-    const double E0      = rows.empty() ? 1 : rows.front()[6];
+    const double plastic = statistics.back("plastic_dissipation");
+    const double E0      = statistics.at(0, "total_energy");
     deallog << integrator << ": wall impact, rebound: "
-            << check(wall_impacts(rows) >= 1 && !rows.empty() &&
-                     rows.front()[8] < 0 && rows.back()[8] > 0)
+            << check(wall_impacts(statistics) >= 1 &&
+                     statistics.at(0, "momentum_x") < 0 &&
+                     statistics.back("momentum_x") > 0)
             << std::endl;
     deallog << integrator << ": plastic dissipation > 1e-3 E^0: "
             << check(plastic > 1e-3 * E0)
@@ -65,7 +69,7 @@ namespace
     if (integrator == "implicit")
       {
         deallog << "implicit: every step converged: "
-                << check(all_steps_converged(rows, 1e-6)) << std::endl;
+                << check(all_steps_converged(statistics, 1e-6)) << std::endl;
         deallog << "implicit: ledger with plastic work closes to 5e-3: "
                 << check(max_balance < 5e-3)
                 << ", plastic dissipation / E^0 larger than that: "

@@ -28,8 +28,8 @@
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
-#include "grain_states.h"
 #include "scenes.h"
+#include "statistics_table.h"
 #include "tests.h"
 
 namespace
@@ -88,10 +88,10 @@ namespace
       std::abs(gmpm::measure_grain_motion(simulator.material_points(), 1)[0]
                  .centre_of_mass[0] -
                x_half);
-    const auto rows = read_statistics(name + "/statistics");
-    for (unsigned int i = 1; i < rows.size(); ++i)
-      r.steps_without_contact += rows[i][11] == 0;
-    r.n_steps = rows.size() - 1;
+    const StatisticsTable statistics(name + "/statistics");
+    for (unsigned int i = 1; i < statistics.size(); ++i)
+      r.steps_without_contact += statistics.at(i, "wall_nodes") == 0;
+    r.n_steps = statistics.size() - 1;
     return r;
   }
 } // namespace

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "statistics_table.h"
 #include "tests.h"
 
 /**
@@ -259,17 +260,17 @@ end
 }
 
 /**
- * Wall impacts in statistics @p rows: runs of rows with wall nodes
- * corrected (column 12, 1-based).
+ * Wall impacts in the statistics @p table: runs of rows with wall nodes
+ * corrected.
  */
 inline unsigned int
-wall_impacts(const std::vector<std::vector<double>> &rows)
+wall_impacts(const StatisticsTable &table)
 {
   unsigned int impacts  = 0;
   bool         touching = false;
-  for (const auto &row : rows)
+  for (const double wall_nodes : table.column("wall_nodes"))
     {
-      const bool now = row[11] > 0;
+      const bool now = wall_nodes > 0;
       impacts += (now && !touching);
       touching = now;
     }
@@ -278,15 +279,14 @@ wall_impacts(const std::vector<std::vector<double>> &rows)
 
 
 /**
- * Whether every step of statistics @p rows ended with ||F|| / F_scale <
- * @p tol (column 28, 1-based; the first row is the initial state).
+ * Whether every step of the statistics @p table ended with ||F|| / F_scale
+ * < @p tol (the first row is the initial state).
  */
 inline bool
-all_steps_converged(const std::vector<std::vector<double>> &rows,
-                    const double                            tol)
+all_steps_converged(const StatisticsTable &table, const double tol)
 {
-  for (unsigned int r = 1; r < rows.size(); ++r)
-    if (!(rows[r][27] < tol))
+  for (unsigned int r = 1; r < table.size(); ++r)
+    if (!(table.at(r, "nonlinear_residual") < tol))
       return false;
   return true;
 }

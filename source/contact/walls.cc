@@ -56,6 +56,8 @@ namespace gmpm
         const Tensor<1, dim> q = p - m * velocity[wall.side]; // m (v_g - v_w)
         if (boundary.sides[wall.side] == parameters::BoundaryType::clamped)
           {
+            if (m == 0) // a footprint node no point reaches
+              continue;
             // No slip: the node takes the wall's velocity.
             const Tensor<1, dim> p_new = p - q;
             for (unsigned int d = 0; d < dim; ++d)

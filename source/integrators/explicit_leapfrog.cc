@@ -61,8 +61,8 @@ namespace gmpm
 
     walls.set_time(time + dt);
     prescribed_motion.set_time(time + dt);
-    const double plastic_dissipation =
-      transfer.internal_force(dt, 1., true, grains).plastic_dissipation;
+    const typename ParticleGridTransfer<dim>::InternalWork internal =
+      transfer.internal_force(dt, 1., true, grains);
 
     StepReport report = corrected_trial_momentum(dt,
                                                  body_force,
@@ -77,7 +77,7 @@ namespace gmpm
     report.grain_contact.add_work(start.grain_contact);
     report.walls.add_work(start.walls);
     report.dt                  = dt;
-    report.plastic_dissipation = plastic_dissipation;
+    report.plastic_dissipation = internal.plastic_dissipation;
     for (auto &grain : grains)
       {
         grain->new_momentum().update_ghost_values();
@@ -90,6 +90,19 @@ namespace gmpm
     report.lumped_mass_dissipation = energy.lumped_mass_decrement;
     report.gravity_work =
       gravity_work(body_force, prescribed_motion, energy.mass_displacement);
+    // Delta k = Delta K - L (Eq. (84)) exactly; what of Delta K the work of
+    // the corrections and of gravity, the strain energy and the losses do
+    // not account for is the energy the staggered update adds.
+    const GridKineticEnergyChange dK =
+      grid_kinetic_energy_change(prescribed_motion, grains);
+    const ContactLedger &c   = report.grain_contact;
+    const ContactLedger &w   = report.walls;
+    report.driven_grain_work = dK.driven_grains;
+    report.leapfrog_dissipation =
+      -(dK.free_grains - (c.normal_work + c.friction_work + c.bond_work) -
+        (w.normal_work + w.friction_work) + internal.strain_energy_change +
+        report.plastic_dissipation + report.damping_dissipation -
+        report.gravity_work);
     return report;
   }
 

@@ -111,6 +111,8 @@ namespace gmpm
     report.lumped_mass_dissipation = energy.lumped_mass_decrement;
     report.gravity_work =
       gravity_work(body_force, prescribed_motion, energy.mass_displacement);
+    report.driven_grain_work =
+      grid_kinetic_energy_change(prescribed_motion, grains).driven_grains;
     report.solver          = totals;
     report.failed_attempts = std::move(failed_attempts);
     return report;

@@ -77,6 +77,30 @@ namespace gmpm
   }
 
 
+  template <int dim>
+  GridKineticEnergyChange
+  grid_kinetic_energy_change(
+    const PrescribedMotion<dim>                         &prescribed_motion,
+    const std::vector<std::unique_ptr<GrainField<dim>>> &grains)
+  {
+    GridKineticEnergyChange change;
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        const auto &m  = grains[g]->mass();
+        const auto &v0 = grains[g]->velocity();
+        const auto &v1 = grains[g]->new_velocity();
+        double      dK = 0;
+        for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
+          dK += 0.5 * m.local_element(i) *
+                (v1.local_element(i) * v1.local_element(i) -
+                 v0.local_element(i) * v0.local_element(i));
+        (prescribed_motion.is_driven(g) ? change.driven_grains :
+                                          change.free_grains) += dK;
+      }
+    return change;
+  }
+
+
   template StepReport
   corrected_trial_momentum<2>(const double,
                               const BodyForce<2> &,
@@ -107,4 +131,12 @@ namespace gmpm
   gravity_work<3>(const BodyForce<3> &,
                   const PrescribedMotion<3> &,
                   const std::vector<Tensor<1, 3>> &);
+  template GridKineticEnergyChange
+  grid_kinetic_energy_change<2>(
+    const PrescribedMotion<2> &,
+    const std::vector<std::unique_ptr<GrainField<2>>> &);
+  template GridKineticEnergyChange
+  grid_kinetic_energy_change<3>(
+    const PrescribedMotion<3> &,
+    const std::vector<std::unique_ptr<GrainField<3>>> &);
 } // namespace gmpm

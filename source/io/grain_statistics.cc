@@ -4,39 +4,45 @@ namespace gmpm
 {
   namespace
   {
-    std::vector<StatisticsFile::Column>
-    grain_columns(const unsigned int dim)
+    const char *axis[] = {"x", "y", "z"};
+
+    Statistics
+    grain_entries(const unsigned int dim)
     {
-      const char                         *axis[]  = {"x", "y", "z"};
-      std::vector<StatisticsFile::Column> columns = {
-        {"step", "time step number n"},
-        {"time", "simulated time t^n (s)"},
-        {"grain", "grain number, from 1 as in Grains/Grain N"},
-        {"mass", "M = sum_p m_p (kg; kg/m in 2D)"}};
+      Statistics entries;
+      entries.declare("step", "", "time step number n");
+      entries.declare("time", "s", "simulated time t^n");
+      entries.declare("grain", "", "grain number, from 1 as in Grains/Grain N");
+      entries.declare("mass", "kg; kg/m in 2D", "M = sum_p m_p");
       for (unsigned int d = 0; d < dim; ++d)
-        columns.push_back({std::string("center_of_mass_") + axis[d],
-                           "x_c = sum_p m_p x_p / M (m)"});
+        entries.declare(std::string("center_of_mass_") + axis[d],
+                        "m",
+                        "x_c = sum_p m_p x_p / M");
       for (unsigned int d = 0; d < dim; ++d)
-        columns.push_back(
-          {std::string("velocity_") + axis[d], "sum_p m_p v_p / M (m/s)"});
+        entries.declare(std::string("velocity_") + axis[d],
+                        "m/s",
+                        "sum_p m_p v_p / M");
       if (dim == 2)
         {
-          columns.push_back({"angular_momentum",
-                             "L = sum_p m_p (x_p - x_c) x v_p, about the "
-                             "centre of mass, counter-clockwise positive "
-                             "(kg m^2/s per m)"});
-          columns.push_back(
-            {"moment_of_inertia",
-             "I = sum_p m_p |x_p - x_c|^2 about the centre of mass (kg m)"});
-          columns.push_back(
-            {"angular_velocity", "L / I, counter-clockwise positive (rad/s)"});
+          entries.declare("angular_momentum",
+                          "kg m^2/s per m",
+                          "L = sum_p m_p (x_p - x_c) x v_p, about the centre "
+                          "of mass, counter-clockwise positive");
+          entries.declare("moment_of_inertia",
+                          "kg m",
+                          "I = sum_p m_p |x_p - x_c|^2 about the centre of "
+                          "mass");
+          entries.declare("angular_velocity",
+                          "rad/s",
+                          "L / I, counter-clockwise positive");
         }
       else
         for (unsigned int d = 0; d < dim; ++d)
-          columns.push_back({std::string("angular_momentum_") + axis[d],
-                             "L = sum_p m_p (x_p - x_c) x v_p about the "
-                             "centre of mass (kg m^2/s)"});
-      return columns;
+          entries.declare(std::string("angular_momentum_") + axis[d],
+                          "kg m^2/s",
+                          "L = sum_p m_p (x_p - x_c) x v_p about the centre "
+                          "of mass");
+      return entries;
     }
   } // namespace
 
@@ -45,8 +51,9 @@ namespace gmpm
   GrainStatistics<dim>::GrainStatistics(const std::string &filename,
                                         const unsigned int precision,
                                         const MPI_Comm     communicator)
-    : file(filename,
-           grain_columns(dim),
+    : row(grain_entries(dim))
+    , file(filename,
+           row,
            precision,
            communicator,
            "gmpm grain statistics: one row per grain and recorded step "
@@ -62,21 +69,31 @@ namespace gmpm
   {
     for (unsigned int g = 0; g < motion.size(); ++g)
       {
-        const GrainMotion<dim> &m   = motion[g];
-        std::vector<double>     row = {double(step), time, g + 1., m.mass};
+        const GrainMotion<dim> &m = motion[g];
+        row.clear();
+        row.set("step", step);
+        row.set("time", time);
+        row.set("grain", g + 1);
+        row.set("mass", m.mass);
         for (unsigned int d = 0; d < dim; ++d)
-          row.push_back(m.centre_of_mass[d]);
-        for (unsigned int d = 0; d < dim; ++d)
-          row.push_back(m.velocity()[d]);
-        for (unsigned int d = 0; d < GrainMotion<dim>::n_angular; ++d)
-          row.push_back(m.angular_momentum[d]);
+          {
+            row.set(std::string("center_of_mass_") + axis[d],
+                    m.centre_of_mass[d]);
+            row.set(std::string("velocity_") + axis[d], m.velocity()[d]);
+          }
         if (dim == 2)
           {
-            row.push_back(m.moment_of_inertia);
-            row.push_back(m.moment_of_inertia > 0 ?
-                            m.angular_momentum[0] / m.moment_of_inertia :
-                            0.);
+            row.set("angular_momentum", m.angular_momentum[0]);
+            row.set("moment_of_inertia", m.moment_of_inertia);
+            row.set("angular_velocity",
+                    m.moment_of_inertia > 0 ?
+                      m.angular_momentum[0] / m.moment_of_inertia :
+                      0.);
           }
+        else
+          for (unsigned int d = 0; d < GrainMotion<dim>::n_angular; ++d)
+            row.set(std::string("angular_momentum_") + axis[d],
+                    m.angular_momentum[d]);
         file.write_row(row);
       }
   }

@@ -9,12 +9,12 @@ namespace gmpm
 {
   using namespace dealii;
 
-  StatisticsFile::StatisticsFile(const std::string         &filename,
-                                 const std::vector<Column> &columns,
-                                 const unsigned int         precision,
-                                 const MPI_Comm             communicator,
-                                 const std::string         &title)
-    : n_columns(columns.size())
+  StatisticsFile::StatisticsFile(const std::string &filename,
+                                 const Statistics  &columns,
+                                 const unsigned int precision,
+                                 const MPI_Comm     communicator,
+                                 const std::string &title)
+    : n_columns(columns.entries().size())
     , precision(precision)
     , is_root(Utilities::MPI::this_mpi_process(communicator) == 0)
   {
@@ -25,26 +25,37 @@ namespace gmpm
                 ExcMessage("Cannot write the statistics file <" + filename +
                            ">."));
     out << "# " << title << "; columns:\n";
-    for (unsigned int c = 0; c < columns.size(); ++c)
-      out << "# " << std::setw(2) << c + 1 << ' ' << columns[c].name << ": "
-          << columns[c].description << '\n';
+    const std::vector<Statistics::Entry> &entries = columns.entries();
+    for (unsigned int c = 0; c < entries.size(); ++c)
+      {
+        out << "# " << std::setw(2) << c + 1 << ' ' << entries[c].name << ": "
+            << entries[c].documentation;
+        if (!entries[c].unit.empty())
+          out << " (" << entries[c].unit << ')';
+        out << '\n';
+      }
     out << '#';
-    for (const Column &c : columns)
+    for (const Statistics::Entry &c : entries)
       out << ' ' << c.name;
     out << '\n' << std::flush;
   }
 
 
   void
-  StatisticsFile::write_row(const std::vector<double> &values)
+  StatisticsFile::write_row(const Statistics &row)
   {
-    Assert(values.size() == n_columns,
-           ExcDimensionMismatch(values.size(), n_columns));
+    const std::vector<Statistics::Entry> &values = row.entries();
+    AssertThrow(values.size() == n_columns,
+                ExcDimensionMismatch(values.size(), n_columns));
+    for (const Statistics::Entry &entry : values)
+      AssertThrow(entry.is_set,
+                  ExcMessage("The statistics entry '" + entry.name +
+                             "' has no value in this row."));
     if (!is_root)
       return;
     out << std::setprecision(precision);
     for (unsigned int c = 0; c < values.size(); ++c)
-      out << (c ? " " : "") << values[c];
+      out << (c ? " " : "") << values[c].value;
     out << '\n' << std::flush;
   }
 } // namespace gmpm

@@ -4,6 +4,7 @@
 #include <gmpm/io/grid_frame.h>
 #include <gmpm/io/particle_frame.h>
 #include <gmpm/parameters/pattern_tools.h>
+#include <gmpm/simulator/run_statistics.h>
 #include <gmpm/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -16,119 +17,6 @@
 
 namespace gmpm
 {
-  namespace
-  {
-    std::vector<StatisticsFile::Column>
-    statistics_columns(const unsigned int dim)
-    {
-      std::vector<StatisticsFile::Column> columns = {
-        {"step", "time step number n"},
-        {"time", "simulated time t^n (s)"},
-        {"dt", "time step that led to this row (s); 0 in the first row"},
-        {"particle_kinetic_energy",
-         "k = sum_p m_p v_p^2 / 2, Eq. (28) (J; J/m in 2D)"},
-        {"grid_kinetic_energy",
-         "K = sum_gi m_gi v_gi^2 / 2, lumped grid mass, K <= k (J; J/m)"},
-        {"strain_energy",
-         "s = sum_p V_p e_e,p : T : e_e,p / 2, Eq. (78), with the elastic "
-         "strain e_e (J; J/m)"},
-        {"total_energy", "E = k + s (J; J/m)"},
-        {"relative_energy_change",
-         "(E - E^0) / E_s (-), E_s = E^0, or the largest E so far when "
-         "E^0 = 0"}};
-      const char *axis[] = {"x", "y", "z"};
-      for (unsigned int d = 0; d < dim; ++d)
-        columns.push_back(
-          {std::string("momentum_") + axis[d],
-           std::string("sum_p m_p v_p,") + axis[d] + " (kg m/s; kg/s in 2D)"});
-      columns.push_back({"n_points", "number of material points"});
-      columns.push_back(
-        {"wall_nodes",
-         "grain nodes whose approach to a wall was removed in the step "
-         "leading to this row, Eq. (51)"});
-      columns.push_back(
-        {"contact_nodes",
-         "grid nodes where a grain-grain contact correction acted in the "
-         "step leading to this row, Eqs. (49)-(55)"});
-      columns.push_back(
-        {"normal_contact_work",
-         "work of the normal contact corrections so far, Eq. (79); zero "
-         "without volume weighting, unless moving walls or driven grains "
-         "push (J; J/m)"});
-      columns.push_back(
-        {"friction_dissipation",
-         "energy dissipated by grain-grain and wall friction so far, minus "
-         "Eq. (82), >= 0 (J; J/m)"});
-      columns.push_back(
-        {"bond_work",
-         "work of the corrections holding bonded grains together so far "
-         "(J; J/m)"});
-      columns.push_back({"bonded_pairs", "pairs of grains bonded now"});
-      columns.push_back(
-        {"debonded_pairs", "pairs whose bond broke so far, Eq. (12)"});
-      columns.push_back(
-        {"grain_dofs",
-         "DoFs of all grains' velocity fields (footprints only)"});
-      columns.push_back({"footprint_rebuilds",
-                         "footprint (DoF) rebuilds of all grains so far"});
-      columns.push_back(
-        {"theta_dissipation",
-         "energy removed by the theta - 1/2 term of Eq. (85) so far, >= 0 "
-         "(J; J/m); zero for the explicit scheme"});
-      columns.push_back(
-        {"lumped_mass_dissipation",
-         "energy removed by the lumped mass matrix so far, minus Eq. (84), "
-         ">= 0 (J; J/m)"});
-      columns.push_back({"dissipated_energy",
-                         "theta_dissipation + lumped_mass_dissipation + "
-                         "friction_dissipation + plastic_dissipation + "
-                         "damping_dissipation (J; J/m)"});
-      columns.push_back(
-        {"energy_balance",
-         "(E + dissipated_energy - normal_contact_work - bond_work - "
-         "gravity_work - E^0) / E_s: zero if Eq. (85), the work of the "
-         "normal and bond corrections and that of gravity account for "
-         "every change of E; E_s as for relative_energy_change (-)"});
-      columns.push_back(
-        {"newton_iterations",
-         "Newton iterations of the step leading to this row (all attempts)"});
-      columns.push_back(
-        {"linear_iterations", "GMRES iterations of that step (all attempts)"});
-      columns.push_back({"residual_evaluations",
-                         "evaluations of the residual (105) in that step, "
-                         "preconditioner included"});
-      columns.push_back(
-        {"nonlinear_residual",
-         "||F||_2 / F_scale at the end of that step, Eq. (96)"});
-      columns.push_back({"dt_halvings", "halvings of dt in that step (8.2)"});
-      columns.push_back(
-        {"plastic_dissipation",
-         "energy dissipated by plastic flow so far, minus Eq. (83), >= 0 "
-         "(J; J/m)"});
-      columns.push_back(
-        {"mean_stress_difference",
-         "volume-weighted mean of the in-plane principal stress difference "
-         "sigma_1 - sigma_2 over all points (Pa)"});
-      columns.push_back({"max_stress_difference",
-                         "largest sigma_1 - sigma_2 of any point (Pa)"});
-      columns.push_back(
-        {"fraction_above_threshold",
-         "fraction of the grain area with sigma_1 - sigma_2 above 'Stress "
-         "diagnostics/Stress threshold' (-)"});
-      columns.push_back(
-        {"damping_dissipation",
-         "energy removed by the artificial damping so far (Time "
-         "integration/Damping), >= 0 (J; J/m); included in "
-         "dissipated_energy"});
-      columns.push_back(
-        {"gravity_work",
-         "work of gravity on the grains that are not driven so far, "
-         "g . sum_p m_p (x_p - x_p^0) (J; J/m); in energy_balance"});
-      return columns;
-    }
-  } // namespace
-
-
   template <int dim>
   Simulator<dim>::Simulator(const parameters::RunParameters<dim> &parameters,
                             const MPI_Comm                        communicator)
@@ -151,6 +39,7 @@ namespace gmpm
                                                     prescribed_motion) :
                 nullptr)
     , walls(parameters.boundary)
+    , statistics(run_statistics(dim))
   {
     if (prm.time.integrator == parameters::Integrator::implicit_theta)
       integrator =
@@ -216,84 +105,71 @@ namespace gmpm
 
 
   template <int dim>
-  std::vector<double>
-  Simulator<dim>::statistics_row(const unsigned int        step,
-                                 const double              time,
-                                 const double              dt,
-                                 const EnergyBalance<dim> &energy,
-                                 const StepReport         &report) const
+  void
+  Simulator<dim>::fill_statistics(const double              dt,
+                                  const EnergyBalance<dim> &energy,
+                                  const StepReport         &report)
   {
-    const double        E   = energy.total();
-    std::vector<double> row = {double(step),
-                               time,
-                               dt,
-                               energy.particle_kinetic,
-                               energy.grid_kinetic,
-                               energy.strain,
-                               E,
-                               energy_scale > 0 ?
-                                 (E - initial_energy) / energy_scale :
-                                 0.};
+    Statistics  &s = statistics;
+    const double E = energy.total();
+    s.clear();
+    s.set("step", step);
+    s.set("time", time);
+    s.set("dt", dt);
+    s.set("particle_kinetic_energy", energy.particle_kinetic);
+    s.set("grid_kinetic_energy", energy.grid_kinetic);
+    s.set("strain_energy", energy.strain);
+    s.set("total_energy", E);
+    s.set("relative_energy_change",
+          energy_scale > 0 ? (E - initial_energy) / energy_scale : 0.);
+    const char *axis[] = {"x", "y", "z"};
     for (unsigned int d = 0; d < dim; ++d)
-      row.push_back(energy.momentum[d]);
-    row.push_back(double(energy.n_points));
-    const std::vector<double> local = {double(report.walls.n_contact_nodes),
-                                       double(
-                                         report.grain_contact.n_contact_nodes),
-                                       accumulated_contact.normal_work,
-                                       accumulated_contact.friction_work,
-                                       accumulated_contact.bond_work};
-    std::vector<double>       sums(local.size());
-    Utilities::MPI::sum(local, communicator, sums);
-    row.push_back(sums[0]);
-    row.push_back(sums[1]);
-    row.push_back(sums[2]);
-    row.push_back(-sums[3]);
-    row.push_back(sums[4]);
-    row.push_back(contact ? contact->n_bonded_pairs() : 0.);
-    row.push_back(contact ? contact->n_debonded_pairs() : 0.);
+      s.set(std::string("momentum_") + axis[d], energy.momentum[d]);
+    s.set("n_points", energy.n_points);
+    s.set("wall_nodes",
+          Utilities::MPI::sum(report.walls.n_contact_nodes, communicator));
+    s.set("contact_nodes",
+          Utilities::MPI::sum(report.grain_contact.n_contact_nodes,
+                              communicator));
+    const EnergyLedger::Totals ledger_totals = ledger.totals(communicator);
+    s.set("normal_contact_work", ledger_totals.normal_work);
+    s.set("friction_dissipation", ledger_totals.friction_dissipation);
+    s.set("bond_work", ledger_totals.bond_work);
+    s.set("bonded_pairs", contact ? contact->n_bonded_pairs() : 0.);
+    s.set("debonded_pairs", contact ? contact->n_debonded_pairs() : 0.);
     double dofs = 0, rebuilds = 0;
     for (const auto &grain : grains)
       {
         dofs += grain->n_dofs();
         rebuilds += grain->n_rebuilds();
       }
-    row.push_back(dofs);
-    row.push_back(rebuilds);
-    const double theta_dissipation =
-      Utilities::MPI::sum(accumulated_theta_dissipation, communicator);
-    const double lumped_mass_dissipation =
-      Utilities::MPI::sum(accumulated_lumped_mass_dissipation, communicator);
-    const double plastic_dissipation =
-      Utilities::MPI::sum(accumulated_plastic_dissipation, communicator);
-    const double damping_dissipation =
-      Utilities::MPI::sum(accumulated_damping_dissipation, communicator);
-    const double dissipated = theta_dissipation + lumped_mass_dissipation -
-                              sums[3] + plastic_dissipation +
-                              damping_dissipation;
-    row.push_back(theta_dissipation);
-    row.push_back(lumped_mass_dissipation);
-    row.push_back(dissipated);
-    // sums[2], sums[4]: work of the normal and bond corrections so far.
-    const double gravity_work =
-      Utilities::MPI::sum(accumulated_gravity_work, communicator);
-    row.push_back(energy_scale > 0 ? (E + dissipated - sums[2] - sums[4] -
-                                      gravity_work - initial_energy) /
-                                       energy_scale :
-                                     0.);
-    row.push_back(report.solver.newton_iterations);
-    row.push_back(report.solver.linear_iterations);
-    row.push_back(report.solver.residual_evaluations);
-    row.push_back(report.solver.relative_residual);
-    row.push_back(report.failed_attempts.size());
-    row.push_back(plastic_dissipation);
+    s.set("grain_dofs", dofs);
+    s.set("footprint_rebuilds", rebuilds);
+    s.set("theta_dissipation", ledger_totals.theta_dissipation);
+    s.set("lumped_mass_dissipation", ledger_totals.lumped_mass_dissipation);
+    const double dissipated = ledger_totals.dissipated();
+    s.set("dissipated_energy", dissipated);
+    s.set("energy_balance",
+          energy_scale > 0 ?
+            (E + dissipated - ledger_totals.normal_work -
+             ledger_totals.bond_work - ledger_totals.gravity_work -
+             ledger_totals.driven_grain_work - initial_energy) /
+              energy_scale :
+            0.);
+    s.set("newton_iterations", report.solver.newton_iterations);
+    s.set("linear_iterations", report.solver.linear_iterations);
+    s.set("residual_evaluations", report.solver.residual_evaluations);
+    s.set("nonlinear_residual", report.solver.relative_residual);
+    s.set("dt_halvings", report.failed_attempts.size());
+    s.set("plastic_dissipation", ledger_totals.plastic_dissipation);
     const StressHistogram stress = stress_histogram();
-    row.push_back(stress.mean());
-    row.push_back(stress.maximum());
-    row.push_back(stress.fraction_above_threshold());
-    row.push_back(damping_dissipation);
-    row.push_back(gravity_work);
-    return row;
+    s.set("mean_stress_difference", stress.mean());
+    s.set("max_stress_difference", stress.maximum());
+    s.set("fraction_above_threshold", stress.fraction_above_threshold());
+    s.set("damping_dissipation", ledger_totals.damping_dissipation);
+    s.set("gravity_work", ledger_totals.gravity_work);
+    s.set("leapfrog_dissipation", ledger_totals.leapfrog_dissipation);
+    s.set("driven_grain_work", ledger_totals.driven_grain_work);
   }
 
 
@@ -349,7 +225,8 @@ namespace gmpm
   {
     max_energy   = std::max(max_energy, energy.total());
     energy_scale = initial_energy > 0 ? initial_energy : max_energy;
-    statistics->write_row(statistics_row(step, time, dt, energy, report));
+    fill_statistics(dt, energy, report);
+    statistics_file->write_row(statistics);
     if (grain_statistics)
       grain_statistics->write(step,
                               time,
@@ -377,9 +254,9 @@ namespace gmpm
       std::filesystem::create_directories(dir);
     MPI_Barrier(communicator);
 
-    statistics =
+    statistics_file =
       std::make_unique<StatisticsFile>(dir + "/" + prm.output.statistics_file,
-                                       statistics_columns(dim),
+                                       statistics,
                                        prm.output.statistics_precision,
                                        communicator);
     const bool vtu = prm.output.output_interval > 0;
@@ -418,17 +295,12 @@ namespace gmpm
           transfer.particles_to_grid(grains, contact != nullptr);
         }
     }
-    const EnergyBalance<dim> initial    = energy_balance();
-    initial_energy                      = initial.total();
-    max_energy                          = 0;
-    energy_scale                        = 0;
-    accumulated_contact                 = ContactLedger();
-    accumulated_theta_dissipation       = 0;
-    accumulated_lumped_mass_dissipation = 0;
-    accumulated_plastic_dissipation     = 0;
-    accumulated_damping_dissipation     = 0;
-    accumulated_gravity_work            = 0;
-    n_frames                            = 0;
+    const EnergyBalance<dim> initial = energy_balance();
+    initial_energy                   = initial.total();
+    max_energy                       = 0;
+    energy_scale                     = 0;
+    ledger                           = EnergyLedger();
+    n_frames                         = 0;
     accumulated_histogram.reset();
     time_step_limit = std::numeric_limits<double>::infinity();
     if (prm.output.write_grain_statistics)
@@ -487,20 +359,11 @@ namespace gmpm
     // After halvings dt grows back by at most a factor 2 per step.
     time_step_limit =
       2 * (report.failed_attempts.empty() ? time_step_limit : dt);
-    accumulated_theta_dissipation += report.theta_dissipation;
-    accumulated_lumped_mass_dissipation += report.lumped_mass_dissipation;
-    accumulated_plastic_dissipation += report.plastic_dissipation;
-    accumulated_damping_dissipation += report.damping_dissipation;
-    accumulated_gravity_work += report.gravity_work;
+    ledger.add(report);
     summary.newton_iterations += report.solver.newton_iterations;
     summary.linear_iterations += report.solver.linear_iterations;
     summary.residual_evaluations += report.solver.residual_evaluations;
     summary.halvings += report.failed_attempts.size();
-    accumulated_contact.normal_work +=
-      report.grain_contact.normal_work + report.walls.normal_work;
-    accumulated_contact.friction_work +=
-      report.grain_contact.friction_work + report.walls.friction_work;
-    accumulated_contact.bond_work += report.grain_contact.bond_work;
     time += dt;
     ++step;
     const bool finished =

@@ -244,10 +244,21 @@ namespace gmpm
           centred ? theta * sigma1 + (1 - theta) * sigma0 : sigma1;
         if (commit)
           {
+            const MaterialModel<dim> &model = *material[c.grain];
+            work.strain_energy_change -=
+              V0 *
+              model.strain_energy_density(PP::get_tensor(q, PP::strain),
+                                          sigma0,
+                                          PP::get_state(q, n_state[c.grain]));
             q[PP::volume] = V1;
             PP::set_tensor(q, PP::stress, sigma1);
             PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
             std::copy(state1.begin(), state1.end(), q + PP::state);
+            work.strain_energy_change +=
+              V1 *
+              model.strain_energy_density(PP::get_tensor(q, PP::strain),
+                                          sigma1,
+                                          PP::get_state(q, n_state[c.grain]));
             work.elastic_stress_work += V * update.elastic_stress_work;
             work.plastic_dissipation += V * update.plastic_work;
           }

@@ -34,6 +34,21 @@ namespace gmpm
     /** Work of gravity on the grains that are not driven, g . sum_p m_p
      *  (x_p^1 - x_p^0) (J; J/m). */
     double gravity_work = 0;
+    /** Work of the drivers: the grid kinetic energy change of the driven
+     *  grains (J; J/m). */
+    double driven_grain_work = 0;
+    /**
+     * Explicit scheme: the energy its staggered update loses in the step,
+     * the change of the grid kinetic energy that the work of the forces
+     * does not account for, -(Delta K - W_c + Delta s + P + D - G): Delta K
+     * of the grains that are not driven, W_c the work of their contact,
+     * bond and wall corrections (with the corrected velocities, Eq. (79)),
+     * Delta s the strain energy change, P, D the plastic and damping
+     * dissipation, G the work of gravity on the points' displacement.
+     * Negative when the scheme gains energy; zero for the theta scheme
+     * (J; J/m).
+     */
+    double leapfrog_dissipation = 0;
     /** Newton-Krylov totals over all attempts (implicit only). */
     solvers::SolveReport solver;
     /** An attempt whose failure halved dt (Section 8.2). */

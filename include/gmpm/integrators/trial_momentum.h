@@ -58,6 +58,27 @@ namespace gmpm
   gravity_work(const BodyForce<dim>              &body_force,
                const PrescribedMotion<dim>       &prescribed_motion,
                const std::vector<Tensor<1, dim>> &mass_displacement);
+
+  /** The change of the grid kinetic energy in a step (J; J/m in 2D). */
+  struct GridKineticEnergyChange
+  {
+    /** Of the driven grains: the work of their drivers. */
+    double driven_grains = 0;
+    /** Of the other grains. */
+    double free_grains = 0;
+  };
+
+  /**
+   * sum_i m_i (|v_i^1|^2 - |v_i^0|^2) / 2 with velocity() and
+   * new_velocity() of each grain, summed separately over the driven and
+   * the other grains (this rank's share). The work the drivers do on the
+   * grains they push is in the contact ledger.
+   */
+  template <int dim>
+  GridKineticEnergyChange
+  grid_kinetic_energy_change(
+    const PrescribedMotion<dim>                         &prescribed_motion,
+    const std::vector<std::unique_ptr<GrainField<dim>>> &grains);
 } // namespace gmpm
 
 #endif

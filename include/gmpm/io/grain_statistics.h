@@ -30,6 +30,7 @@ namespace gmpm
           const std::vector<GrainMotion<dim>> &motion);
 
   private:
+    Statistics     row;
     StatisticsFile file;
   };
 } // namespace gmpm

@@ -1,6 +1,8 @@
 #ifndef gmpm_io_statistics_file_h
 #define gmpm_io_statistics_file_h
 
+#include <gmpm/diagnostics/statistics.h>
+
 #include <fstream>
 #include <mpi.h>
 #include <string>
@@ -9,31 +11,29 @@
 namespace gmpm
 {
   /**
-   * The per-step statistics table: a header of '#' lines documenting each
-   * column (number, name, unit and meaning), then one whitespace separated
-   * row per recorded step. Written by rank 0 and flushed row by row, so an
-   * interrupted run keeps every row it computed.
+   * A statistics table: a header of '#' lines documenting each column
+   * (number, name, meaning and unit of a Statistics entry) and a last one
+   * listing the names, then one whitespace separated row per record. Written by
+   * rank 0 and flushed row by row, so an interrupted run keeps every row it
+   * computed.
    */
   class StatisticsFile
   {
   public:
-    struct Column
-    {
-      std::string name;
-      std::string description;
-    };
-
-    /** Open @p filename (rank 0) and write the header. */
+    /** Open @p filename (rank 0) and write the header of @p columns. */
     StatisticsFile(
-      const std::string         &filename,
-      const std::vector<Column> &columns,
-      const unsigned int         precision,
-      const MPI_Comm             communicator,
+      const std::string &filename,
+      const Statistics  &columns,
+      const unsigned int precision,
+      const MPI_Comm     communicator,
       const std::string &title = "gmpm statistics: one row per recorded step");
 
-    /** One row; @p values in the order of the columns. */
+    /**
+     * One row: the values of @p row, which has the entries of the columns
+     * and a value for each.
+     */
     void
-    write_row(const std::vector<double> &values);
+    write_row(const Statistics &row);
 
   private:
     const unsigned int n_columns;

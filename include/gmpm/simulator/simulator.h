@@ -4,6 +4,8 @@
 #include <gmpm/contact/grain_contact.h>
 #include <gmpm/contact/walls.h>
 #include <gmpm/diagnostics/energy.h>
+#include <gmpm/diagnostics/energy_ledger.h>
+#include <gmpm/diagnostics/statistics.h>
 #include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/fields/grid_nodes.h>
@@ -97,12 +99,11 @@ namespace gmpm
   private:
     double
     time_step(const double max_strain_rate) const;
-    std::vector<double>
-    statistics_row(const unsigned int        step,
-                   const double              time,
-                   const double              dt,
-                   const EnergyBalance<dim> &energy,
-                   const StepReport         &report) const;
+    /** Set every entry of the statistics row of the current state. */
+    void
+    fill_statistics(const double              dt,
+                    const EnergyBalance<dim> &energy,
+                    const StepReport         &report);
     void
     write_frames(const double time);
     /** The statistics row (and grain rows) of the current state. */
@@ -127,7 +128,9 @@ namespace gmpm
     Walls<dim>                                       walls;
     std::unique_ptr<TimeIntegrator<dim>>             integrator;
 
-    std::unique_ptr<StatisticsFile>       statistics;
+    /** The entries of the statistics row (run_statistics()). */
+    Statistics                            statistics;
+    std::unique_ptr<StatisticsFile>       statistics_file;
     std::unique_ptr<GrainStatistics<dim>> grain_statistics;
     std::unique_ptr<VtuSeries>            particle_series;
     std::unique_ptr<VtuSeries>            grid_series;
@@ -140,17 +143,8 @@ namespace gmpm
     double max_energy;
     /** E_s of the relative energy columns: E^0, or max_energy if E^0 = 0. */
     double energy_scale;
-    /** This rank's contact work summed over all steps so far. */
-    ContactLedger accumulated_contact;
-    /** This rank's theta and lumped-mass dissipation so far, Eq. (85). */
-    double accumulated_theta_dissipation;
-    double accumulated_lumped_mass_dissipation;
-    /** This rank's plastic dissipation so far, Eq. (83). */
-    double accumulated_plastic_dissipation;
-    /** This rank's work of the artificial damping so far. */
-    double accumulated_damping_dissipation;
-    /** This rank's work of gravity so far. */
-    double accumulated_gravity_work;
+    /** This rank's terms of Eq. (85) summed over the steps so far. */
+    EnergyLedger ledger;
     /** VTU frames written so far; numbers the histogram files. */
     unsigned int n_frames;
     /** Histogram summed over the frames in the accumulation window. */

@@ -85,6 +85,8 @@ namespace gmpm
       double elastic_stress_work = 0;
       /** -P of Eq. (83): sum_p V_p^theta sigma^theta : de_pl (J; J/m). */
       double plastic_dissipation = 0;
+      /** s^1 - s^0, the change of the strain energy of Eq. (78) (J; J/m). */
+      double strain_energy_change = 0;
     };
 
     InternalWork
