@@ -4,16 +4,20 @@
 // 0.2, 8 cells across the radius): checked to 1 %, explicit (alpha = 0.25)
 // and implicit (theta = 1/2, 10 dt_exp). With wall friction mu = 0.8 above
 // tan(alpha) / 3 (tan(alpha) = 0.5) it should roll without slip at
-// a = (2/3) g sin(alpha), omega = -v / R. It does not yet (the issue is
-// open): the grid contact makes a floor of the nodes the disk's bottom
-// cell row reaches, so the disk rolls with a resistance that falls slowly
-// with the cell size and rides up to about a cell above the floor. The
-// test prints the mean acceleration 2 dx / t^2 over 0.4 s, the rolling
-// ratio -omega R / v at the end and the largest rise of the centre (in
-// cells) at 8 (explicit, implicit) and 16 (implicit) cells across the
-// radius, and bounds them near the measured values so that a change is
-// seen. (At tan(alpha) = 0.2 the 8-cell disk, whose lowest row of points
-// is a flat of 3.5 cells, does not tip at all: a / a_exact = 0.09.)
+// a = (2/3) g sin(alpha), omega = -v / R. With the paper's wall contact
+// ('Wall contact detection = shared node') it does not: the grid contact
+// makes a floor of the nodes the disk's bottom cell row reaches, so the
+// disk rolls with a resistance that falls slowly with the cell size and
+// rides up to about a cell above the floor (measured a / a_exact 0.56 at
+// 8 cells, 0.77 at 16). With 'gap' the wall corrects only nodes whose
+// material lies within half a cell of the floor: a / a_exact 0.84
+// (explicit) and 0.83 (implicit) at 8 cells, 0.91 at 16, rolling ratio
+// 0.95-1.03, rise a quarter to a third of a cell. The test prints the
+// mean acceleration 2 dx / t^2 over 0.4 s, the rolling ratio -omega R / v
+// at the end and the largest rise of the centre (in cells), and bounds
+// them near the measured values so that a change is seen. (At tan(alpha)
+// = 0.2 the 8-cell disk, whose lowest row of points is a flat of 3.5
+// cells, does not tip at all with shared nodes: a / a_exact = 0.09.)
 #include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -31,7 +35,8 @@ namespace
         const std::string &integrator,
         const double       tan_alpha,
         const double       mu,
-        const unsigned int cells_per_radius)
+        const unsigned int cells_per_radius,
+        const std::string &detection)
   {
     const double alpha = std::atan(tan_alpha);
     return R"(
@@ -67,6 +72,8 @@ end
 subsection Boundary
   set Wall friction coefficient = )" +
            std::to_string(mu) + R"(
+  set Wall contact detection = )" +
+           detection + R"(
 end
 )" + output_section(name);
   }
@@ -82,19 +89,27 @@ main(int argc, char **argv)
     std::string  integrator;
     double       tan_alpha, mu;
     unsigned int cells;
+    std::string  detection;
     double       min_a, min_rolling, max_rise;
   };
-  for (const Case &c : {Case{"explicit", 0.2, 0, 8, 0.99, 0, 0.1},
-                        Case{"implicit", 0.2, 0, 8, 0.99, 0, 0.1},
-                        Case{"explicit", 0.5, 0.8, 8, 0.5, 0.6, 1},
-                        Case{"implicit", 0.5, 0.8, 8, 0.5, 0.75, 1},
-                        Case{"implicit", 0.5, 0.8, 16, 0.7, 0.85, 1}})
+  for (const Case &c :
+       {Case{"explicit", 0.2, 0, 8, "shared node", 0.99, 0, 0.1},
+        Case{"implicit", 0.2, 0, 8, "shared node", 0.99, 0, 0.1},
+        Case{"explicit", 0.5, 0.8, 8, "shared node", 0.5, 0.6, 1},
+        Case{"implicit", 0.5, 0.8, 8, "shared node", 0.5, 0.75, 1},
+        Case{"implicit", 0.5, 0.8, 16, "shared node", 0.7, 0.85, 1},
+        Case{"explicit", 0.2, 0, 8, "gap", 0.99, 0, 0.1},
+        Case{"explicit", 0.5, 0.8, 8, "gap", 0.8, 0.95, 0.3},
+        Case{"implicit", 0.5, 0.8, 8, "gap", 0.8, 0.95, 0.3},
+        Case{"implicit", 0.5, 0.8, 16, "gap", 0.89, 0.92, 0.4}})
     {
       const std::string name = "rolling_disk_01_" + c.integrator + "_" +
                                (c.mu > 0 ? "friction_" : "frictionless_") +
-                               std::to_string(c.cells);
-      write_file(name + ".prm",
-                 scene(name, c.integrator, c.tan_alpha, c.mu, c.cells));
+                               std::to_string(c.cells) +
+                               (c.detection == "gap" ? "_gap" : "");
+      write_file(
+        name + ".prm",
+        scene(name, c.integrator, c.tan_alpha, c.mu, c.cells, c.detection));
       gmpm::parameters::RunParameters<dim> prm;
       prm.read(name + ".prm");
       gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);

@@ -6,7 +6,10 @@
 // the constrained stress velocity (the default) it is below 0.9 E0 at
 // alpha = 0.25 (measured 0.81) and 0.4 E0 at alpha = 0.1 (0.35); with the
 // stress velocity 'transferred' (Eq. (46) read literally, which lets a box
-// resting on a floor jump) it is below 0.5 E0 at alpha = 0.25 (0.37).
+// resting on a floor jump) it is below 0.5 E0 at alpha = 0.25 (0.37). With
+// 'Wall contact detection = gap' (the wall corrects only nodes whose
+// material lies within half a cell of it) the gain is a tenth: below
+// 0.1 E0 at alpha = 0.25 (0.088) and 0.05 E0 at alpha = 0.1 (0.040).
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -23,16 +26,21 @@ main(int argc, char **argv)
   {
     std::string stress_velocity;
     double      alpha, bound;
+    std::string detection;
   };
-  for (const Case &c : {Case{"constrained", 0.25, 0.9},
-                        Case{"constrained", 0.1, 0.4},
-                        Case{"transferred", 0.25, 0.5}})
+  for (const Case &c : {Case{"constrained", 0.25, 0.9, "shared node"},
+                        Case{"constrained", 0.1, 0.4, "shared node"},
+                        Case{"transferred", 0.25, 0.5, "shared node"},
+                        Case{"constrained", 0.25, 0.1, "gap"},
+                        Case{"constrained", 0.1, 0.05, "gap"}})
     {
       write_rebounding_grain(
         "wall_rebound_01.prm",
         "wall_rebound_01",
         "  set End time = 6e-7\n  set CFL number = " + std::to_string(c.alpha) +
-          "\n  set Explicit stress velocity = " + c.stress_velocity);
+          "\n  set Explicit stress velocity = " + c.stress_velocity,
+        "subsection Boundary\n  set Wall contact detection = " + c.detection +
+          "\nend\n");
       gmpm::parameters::RunParameters<dim> prm;
       prm.read("wall_rebound_01.prm");
       gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
@@ -53,8 +61,8 @@ main(int argc, char **argv)
       min_x = Utilities::MPI::min(min_x, MPI_COMM_WORLD);
       const gmpm::EnergyBalance<dim> e1 = simulator.energy_balance();
 
-      deallog << c.stress_velocity << ", alpha = " << c.alpha << ":"
-              << std::endl;
+      deallog << c.stress_velocity << ", alpha = " << c.alpha
+              << ", wall contact detection " << c.detection << ":" << std::endl;
       deallog << "  initial x-momentum < 0: " << check(e0.momentum[0] < 0)
               << std::endl;
       deallog << "  final x-momentum > 0: " << check(e1.momentum[0] > 0)

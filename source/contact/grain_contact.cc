@@ -79,11 +79,36 @@ namespace gmpm
       double         m;
       Tensor<1, dim> p;
       Tensor<1, dim> normal;
+      /** sum_p m_p s_ip (x_p - x_i) of the grain. */
+      Tensor<1, dim> offset;
       Tensor<1, dim> dp_normal;
       Tensor<1, dim> dp_friction;
       Tensor<1, dim> dp_bond;
     };
     std::vector<Local> local;
+    // Gap check: grain k's material at the node (its mean position) and
+    // that of the other grains there are less than one cell apart along
+    // n_g, the cell's extent in that direction.
+    const Tensor<1, dim> &h             = grid_nodes.cell_size();
+    const auto            within_a_cell = [&local, &h](const unsigned int    k,
+                                            const Tensor<1, dim> &n_g) {
+      Tensor<1, dim> others_offset;
+      double         others_mass = 0;
+      for (unsigned int j = 0; j < local.size(); ++j)
+        if (j != k)
+          {
+            others_offset += local[j].offset;
+            others_mass += local[j].m;
+          }
+      if (others_mass == 0 || local[k].m == 0)
+        return false;
+      double extent = 0;
+      for (unsigned int d = 0; d < dim; ++d)
+        extent += n_g[d] * n_g[d] * h[d] * h[d];
+      return (others_offset / others_mass - local[k].offset / local[k].m) *
+               n_g <
+             std::sqrt(extent);
+    };
     if (evaluation == Evaluation::trial_and_freeze)
       frozen_velocity.clear();
     unsigned int n_groups = 0;
@@ -120,6 +145,7 @@ namespace gmpm
                 l.p[d] = grain.new_momentum().local_element(e.dof + d);
                 l.normal[d] =
                   grain.mass_gradient().local_element(e.dof + d); // Eq. (48)
+                l.offset[d] = grain.mass_offset().local_element(e.dof + d);
               }
             if (prescribed_motion.is_driven(e.grain))
               driver = k;
@@ -171,6 +197,9 @@ namespace gmpm
                 sum_bond += l.dp_bond;
                 continue;
               }
+            if (parameters.detection == parameters::ContactDetection::gap &&
+                !within_a_cell(k, n_g))
+              continue;
             if (!decide(q_n > 0)) // Eq. (49)
               continue;
             corrected   = true;

@@ -67,6 +67,19 @@ namespace gmpm
             continue;
           }
         const double q_n = n * q;
+        if (boundary.wall_detection == parameters::ContactDetection::gap)
+          {
+            // Gap check: the grain's material at the node lies less than
+            // half a cell inside the wall (its mirror image less than a
+            // cell away).
+            if (m == 0)
+              continue;
+            const double inside =
+              -(grain.mass_offset().local_element(wall.dof) / m) *
+              n[normal_component];
+            if (!(inside < 0.5 * grain.cell_size()[normal_component]))
+              continue;
+          }
         if (!decide(q_n > 0)) // Eq. (49)
           continue;
         const double friction = boundary.wall_friction;

@@ -105,6 +105,7 @@ namespace gmpm
     nodal_velocity.reinit(nodal_mass, true);
     nodal_mass_gradient.reinit(nodal_mass, true);
     nodal_point_volume.reinit(nodal_mass, true);
+    nodal_mass_offset.reinit(nodal_mass, true);
     nodal_new_momentum.reinit(nodal_mass, true);
     nodal_new_velocity.reinit(nodal_mass, true);
     for (Vector &row : nodal_stress)
@@ -193,6 +194,7 @@ namespace gmpm
     nodal_force         = 0;
     nodal_mass_gradient = 0;
     nodal_point_volume  = 0;
+    nodal_mass_offset   = 0;
   }
 
 
@@ -265,6 +267,30 @@ namespace gmpm
   GrainField<dim>::point_volume() const
   {
     return nodal_point_volume;
+  }
+
+
+  template <int dim>
+  typename GrainField<dim>::Vector &
+  GrainField<dim>::mass_offset()
+  {
+    return nodal_mass_offset;
+  }
+
+
+  template <int dim>
+  const typename GrainField<dim>::Vector &
+  GrainField<dim>::mass_offset() const
+  {
+    return nodal_mass_offset;
+  }
+
+
+  template <int dim>
+  const Tensor<1, dim> &
+  GrainField<dim>::cell_size() const
+  {
+    return grid.cell_size();
   }
 
 

@@ -22,7 +22,8 @@ namespace gmpm
 
   template <int dim>
   GridNodes<dim>::GridNodes(const BackgroundGrid<dim> &grid)
-    : finite_element(FE_Q<dim>(1), dim)
+    : cell_edges(grid.cell_size())
+    , finite_element(FE_Q<dim>(1), dim)
     , dofs(grid.triangulation())
   {
     dofs.distribute_dofs(finite_element);
@@ -153,6 +154,14 @@ namespace gmpm
   GridNodes<dim>::node_volume() const
   {
     return volume;
+  }
+
+
+  template <int dim>
+  const Tensor<1, dim> &
+  GridNodes<dim>::cell_size() const
+  {
+    return cell_edges;
   }
 
 

@@ -64,6 +64,16 @@ namespace gmpm
                           "Coulomb friction coefficient mu (-) between "
                           "grains and walls, Eqs. (52)-(54) with the wall "
                           "as the other body.");
+        prm.declare_entry(
+          "Wall contact detection",
+          "shared node",
+          Patterns::Selection("shared node|gap"),
+          "Where a grain touches a wall side: 'shared node' corrects every "
+          "grain node on the wall where the grain approaches it, Eq. (49) "
+          "(the paper); 'gap' only those where the grain's material is also "
+          "less than half a cell from the wall, measured from the "
+          "mass-weighted mean position of its points in the node's support. "
+          "Clamped sides hold every node.");
       }
       prm.leave_subsection();
     }
@@ -110,7 +120,10 @@ namespace gmpm
                   prm.get(side_name(2 * d + 1)),
                   "must be periodic exactly when '" + side_name(2 * d) +
                     "' is (it is '" + prm.get(side_name(2 * d)) + "').");
-        wall_friction = prm.get_double("Wall friction coefficient");
+        wall_friction  = prm.get_double("Wall friction coefficient");
+        wall_detection = prm.get("Wall contact detection") == "gap" ?
+                           ContactDetection::gap :
+                           ContactDetection::shared_node;
       }
       prm.leave_subsection();
     }

@@ -21,6 +21,17 @@ namespace gmpm
                           "grains, Eq. (55); false applies the full "
                           "correction of Eqs. (51)-(52) (the paper compares "
                           "both in Section 8.5).");
+        prm.declare_entry(
+          "Contact detection",
+          "shared node",
+          Patterns::Selection("shared node|gap"),
+          "Where two grains touch: 'shared node' corrects every node both "
+          "footprints share where they approach, Eq. (49) (the paper); "
+          "'gap' only those where the grains' material is also less than "
+          "one cell apart along the normal, measured from the mass-weighted "
+          "mean positions of each grain's points in the node's support "
+          "(grains one cell apart, whose footprints already overlap, then "
+          "do not collide early).");
         prm.declare_entry("Friction coefficient",
                           "0",
                           Patterns::Double(0),
@@ -60,6 +71,9 @@ namespace gmpm
       prm.enter_subsection("Contact");
       {
         volume_weighting      = prm.get_bool("Volume weighting");
+        detection             = prm.get("Contact detection") == "gap" ?
+                                  ContactDetection::gap :
+                                  ContactDetection::shared_node;
         default_friction      = prm.get_double("Friction coefficient");
         friction_list         = prm.get("Friction coefficients");
         default_bond_strength = prm.get_double("Bond strength");

@@ -278,7 +278,7 @@ namespace gmpm
     {
       TimerOutput::Scope t(timer, "locate and particles to grid");
       transfer.locate(grains);
-      transfer.particles_to_grid(grains, contact != nullptr);
+      transfer.particles_to_grid(grains, contact_fields());
       if (const unsigned int n_attached =
             prescribed_motion.attach_to_walls(grains, prm.boundary))
         {
@@ -292,7 +292,7 @@ namespace gmpm
               if (prescribed_motion.is_driven(g))
                 PP::set_velocity(q, prescribed_motion.velocity(g));
             }
-          transfer.particles_to_grid(grains, contact != nullptr);
+          transfer.particles_to_grid(grains, contact_fields());
         }
     }
     const EnergyBalance<dim> initial = energy_balance();
@@ -372,7 +372,7 @@ namespace gmpm
     {
       TimerOutput::Scope t(timer, "locate and particles to grid");
       transfer.locate(grains);
-      transfer.particles_to_grid(grains, contact != nullptr);
+      transfer.particles_to_grid(grains, contact_fields());
     }
 
     if (finished || step % prm.output.statistics_interval == 0)
@@ -469,6 +469,15 @@ namespace gmpm
                                     sd.histogram_bins,
                                     sd.histogram_maximum,
                                     sd.threshold);
+  }
+
+
+  template <int dim>
+  bool
+  Simulator<dim>::contact_fields() const
+  {
+    return contact != nullptr ||
+           prm.boundary.wall_detection == parameters::ContactDetection::gap;
   }
 
 

@@ -48,9 +48,8 @@ namespace gmpm
         c.properties  = particle->get_properties().data();
         c.grain       = static_cast<unsigned int>(c.properties[PP::grain]);
         c.cell        = particle->get_surrounding_cell()->active_cell_index();
-        Q1Shape<dim>::evaluate(particle->get_reference_location(),
-                               c.shape_value,
-                               c.shape_grad);
+        c.xi          = particle->get_reference_location();
+        Q1Shape<dim>::evaluate(c.xi, c.shape_value, c.shape_grad);
         // Eq. (20) on a Cartesian cell: grad = (d xi / dx) d s / d xi.
         for (unsigned int k = 0; k < n_nodes; ++k)
           for (unsigned int d = 0; d < dim; ++d)
@@ -125,24 +124,31 @@ namespace gmpm
 
     if (contact_fields)
       {
-        std::vector<double *> gradient(grains.size()), volume(grains.size());
+        std::vector<double *> gradient(grains.size()), volume(grains.size()),
+          offset(grains.size());
         for (unsigned int g = 0; g < grains.size(); ++g)
           {
             gradient[g] = grains[g]->mass_gradient().begin();
             volume[g]   = grains[g]->point_volume().begin();
+            offset[g]   = grains[g]->mass_offset().begin();
           }
+        const Tensor<1, dim> h = grid.cell_size();
         for (const PointCache &c : cache)
           {
             const double m_p  = c.properties[PP::mass];
             const double V_p  = c.properties[PP::volume];
             double      *grad = gradient[c.grain];
             double      *vol  = volume[c.grain];
+            double      *off  = offset[c.grain];
             for (unsigned int k = 0; k < n_nodes; ++k)
               for (unsigned int d = 0; d < dim; ++d)
                 {
                   const unsigned int i = c.dofs[k * dim + d];
                   grad[i] += m_p * c.shape_grad[k][d]; // Eq. (48)
                   vol[i] += V_p * c.shape_value[k];    // Eq. (55)
+                  // x_p - x_k from the cell, so periodic sides need no care.
+                  off[i] += m_p * c.shape_value[k] *
+                            (c.xi[d] - double((k >> d) & 1)) * h[d];
                 }
           }
       }
@@ -155,6 +161,7 @@ namespace gmpm
           {
             vectors.push_back(&grain->mass_gradient());
             vectors.push_back(&grain->point_volume());
+            vectors.push_back(&grain->mass_offset());
           }
         for (auto *v : vectors)
           grain->assemble(*v);

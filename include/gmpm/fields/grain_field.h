@@ -124,6 +124,18 @@ namespace gmpm
     point_volume();
     const Vector &
     point_volume() const;
+    /**
+     * sum_p m_p s_ip (x_p - x_i): divided by the nodal mass, where the
+     * grain's material seen by node i lies relative to the node (the gap
+     * check of Contact detection). Filled only for contact.
+     */
+    Vector &
+    mass_offset();
+    const Vector &
+    mass_offset() const;
+    /** Cell edge lengths of the grid (m). */
+    const Tensor<1, dim> &
+    cell_size() const;
     /** Whether the nodal stress is allocated. */
     bool
     has_stress() const;
@@ -212,6 +224,7 @@ namespace gmpm
     Vector nodal_velocity;
     Vector nodal_mass_gradient;
     Vector nodal_point_volume;
+    Vector nodal_mass_offset;
     Vector nodal_new_momentum;
     Vector nodal_new_velocity;
     /** Empty unless constructed with_stress. */

@@ -98,11 +98,16 @@ namespace gmpm
     const Vector &
     node_volume() const;
 
+    /** Cell edge lengths of the grid (m). */
+    const Tensor<1, dim> &
+    cell_size() const;
+
     /** Centre-of-mass velocity, Eq. (50); zero where there is no mass. */
     Vector
     center_of_mass_velocity() const;
 
   private:
+    Tensor<1, dim>     cell_edges;
     FESystem<dim>      finite_element;
     DoFHandler<dim>    dofs;
     Vector             total_mass;

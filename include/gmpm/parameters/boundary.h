@@ -1,6 +1,8 @@
 #ifndef gmpm_parameters_boundary_h
 #define gmpm_parameters_boundary_h
 
+#include <gmpm/parameters/contact.h>
+
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/tensor.h>
 
@@ -47,6 +49,8 @@ namespace gmpm
       std::array<std::string, 2 * dim> wall_velocity;
       /** Coulomb coefficient between grains and walls (-). */
       double wall_friction;
+      /** Where a grain touches a wall. */
+      ContactDetection wall_detection;
 
       static void
       declare_parameters(ParameterHandler &prm);

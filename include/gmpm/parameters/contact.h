@@ -14,11 +14,27 @@ namespace gmpm
 
     struct Materials;
 
+    /** Where two grains (or a grain and a wall) are taken to touch. */
+    enum class ContactDetection
+    {
+      /** At every node their footprints share, Eq. (49) (the paper). */
+      shared_node,
+      /**
+       * At a shared node only if their material there is less than one
+       * cell apart along the normal: the mass-weighted mean positions of
+       * the grains' points in the node's support (against a wall: the
+       * mean position and its mirror image in the wall).
+       */
+      gap
+    };
+
     /** Subsection "Contact": grain-grain contact on the grid (Section 3.4). */
     struct Contact
     {
       /** Scale the contact correction by the volume fraction, Eq. (55). */
       bool volume_weighting;
+      /** Where grains touch. */
+      ContactDetection detection;
       /** Coulomb coefficient of pairs not listed (-). */
       double default_friction;
       /** Text of "Friction coefficients" until resolve() is called. */

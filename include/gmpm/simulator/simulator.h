@@ -97,6 +97,9 @@ namespace gmpm
     current_time() const;
 
   private:
+    /** Whether the transfer fills the fields of contact and gap checks. */
+    bool
+    contact_fields() const;
     double
     time_step(const double max_strain_rate) const;
     /** Set every entry of the statistics row of the current state. */

@@ -127,8 +127,10 @@ namespace gmpm
       const unsigned int *dofs;
       unsigned int        grain;
       unsigned int        cell;
-      double              shape_value[n_nodes];
-      Tensor<1, dim>      shape_grad[n_nodes];
+      /** Position in the reference cell [0, 1]^dim. */
+      Point<dim>     xi;
+      double         shape_value[n_nodes];
+      Tensor<1, dim> shape_grad[n_nodes];
     };
 
     /** Symmetric gradient of the grain velocity @p v at a point, (19). */

@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Energy lost in a glancing elastic collision (issue 11, item 4).
+
+    python3 benchmarks/contact_energy.py [cells ...]
+
+Two elastic disks (E = 100 kPa, nu = 0.3, rho = 1000 kg/m^3, so c_P is
+about 12 m/s) of radii 0.15 m and 0.1 m approach at 1 m/s with an offset
+of 0.1 m between their paths (a glancing, frictionless collision) in a
+1 m x 1 m box of N x N cells (default N = 40, 80, 160). A collision of
+elastic bodies this slow (Mach 0.08) should keep nearly all of its
+energy. For every combination of the integrator (explicit alpha = 0.25,
+implicit theta = 1/2 at 10 dt_exp), 'Contact/Volume weighting' and
+'Contact/Contact detection' (shared node: the paper; gap: contact only
+where the grains' material is less than a cell apart) it prints the total
+energy after the disks have separated, relative to the start (the last
+row with no contact node and no wall node, before any wall contact),
+with the ledger's split of the loss: normal contact work, lumped mass,
+theta and leapfrog terms (relative to E0), and the wall time.
+
+Runs build/gmpm (or $GMPM_BUILD_DIR/gmpm) in output/contact_energy/.
+"""
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+GMPM = os.path.join(os.environ.get("GMPM_BUILD_DIR", os.path.join(TOP, "build")), "gmpm")
+OUT = os.path.join(TOP, "output", "contact_energy")
+
+SCENE = """
+subsection Geometry
+  set Upper corner = 1, 1
+  set Number of cells = {n}, {n}
+end
+subsection Materials
+  subsection Material 1
+    set Density = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus = 1e5
+    set Poisson's ratio = 0.3
+  end
+end
+subsection Grains
+  set Number of grains = 2
+  subsection Grain 1
+    set Center = 0.3, 0.55
+    set Radius = 0.15
+    set Velocity = 0.5, 0
+  end
+  subsection Grain 2
+    set Center = 0.7, 0.45
+    set Radius = 0.1
+    set Velocity = -0.5, 0
+  end
+end
+subsection Time integration
+  set Integrator = {integrator}
+  set End time = 0.5
+end
+subsection Implicit solver
+  set Characteristic velocity = 1
+  set Maximum time step factor = 10
+  set Maximum Newton iterations = 10
+  set Maximum linear iterations = 10
+end
+subsection Contact
+  set Volume weighting = {weighting}
+  set Contact detection = {detection}
+end
+subsection Output
+  set Directory = {directory}
+  set Progress interval = 0
+end
+"""
+
+
+def table(path):
+    lines = open(path).read().splitlines()
+    names = [l for l in lines if l.startswith("#")][-1][1:].split()
+    data = np.loadtxt(path, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(names)}
+
+
+def run(n, integrator, weighting, detection):
+    name = "%s_%d_%s_%s" % (integrator, n, "vw" if weighting == "true" else "novw",
+                            detection.replace(" ", "_"))
+    directory = os.path.join(OUT, name)
+    os.makedirs(OUT, exist_ok=True)
+    prm = os.path.join(OUT, name + ".prm")
+    with open(prm, "w") as f:
+        f.write(SCENE.format(n=n, integrator=integrator, weighting=weighting,
+                             detection=detection, directory=directory))
+    start = time.time()
+    subprocess.run([GMPM, prm], check=True, stdout=subprocess.DEVNULL)
+    seconds = time.time() - start
+    s = table(os.path.join(directory, "statistics"))
+    touched = np.nonzero(s["contact_nodes"] > 0)[0]
+    walls = np.nonzero(s["wall_nodes"] > 0)[0]
+    last = len(s["time"]) - 1 if len(walls) == 0 else walls[0] - 1
+    if len(touched) == 0 or s["contact_nodes"][last] > 0:
+        return name, None
+    E0 = s["total_energy"][0]
+    terms = [s[c][last] / E0 for c in ("normal_contact_work", "lumped_mass_dissipation",
+                                       "theta_dissipation", "leapfrog_dissipation")]
+    return name, (s["total_energy"][last] / E0 - 1, s["time"][last], terms, seconds)
+
+
+def main():
+    cells = [int(a) for a in sys.argv[1:]] or [40, 80, 160]
+    print("glancing elastic collision: (E - E0)/E0 after separation; ledger terms / E0: "
+          "normal work, lumped mass, theta, leapfrog; wall time")
+    for integrator in ("explicit", "implicit"):
+        for weighting in ("true", "false"):
+            for detection in ("shared node", "gap"):
+                for n in cells:
+                    name, result = run(n, integrator, weighting, detection)
+                    if result is None:
+                        print("  %-34s did not separate before a wall" % name)
+                        continue
+                    change, t, terms, seconds = result
+                    print("  %-34s %+7.2f %% at t = %.3f s   %+.3f %+.3f %+.3f %+.3f   %6.1f s"
+                          % (name, 100 * change, t, *terms, seconds), flush=True)
+
+
+if __name__ == "__main__":
+    main()
