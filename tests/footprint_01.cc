@@ -115,7 +115,8 @@ namespace
              const MPI_Comm                   comm)
   {
     using PP = gmpm::PointProperties<dim>;
-    transfer.particles_to_grid(grains, false);
+    transfer.particles_to_grid(
+      grains, gmpm::ParticleGridTransfer<dim>::ContactFields::none);
     double nodal_mass = 0, point_mass = 0;
     for (const auto &grain : grains)
       for (unsigned int i = 0; i < grain->mass().locally_owned_size(); i += dim)

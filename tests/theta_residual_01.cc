@@ -147,7 +147,8 @@ end
                                   prescribed);
   gmpm::Walls<dim>            walls(prm.boundary);
   transfer.locate(grains);
-  transfer.particles_to_grid(grains, true);
+  transfer.particles_to_grid(
+    grains, gmpm::ParticleGridTransfer<dim>::ContactFields::normals);
 
   const double dt =
     2.5 * 0.25 * grid.cell_size()[0] / materials[0]->wave_speed(); // 2.5 dt_exp

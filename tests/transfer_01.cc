@@ -80,7 +80,8 @@ end
   gmpm::ParticleGridTransfer<dim> transfer(
     grid, nodes, points, materials, prm.grain_material);
   transfer.locate(grains);
-  transfer.particles_to_grid(grains, true);
+  transfer.particles_to_grid(
+    grains, gmpm::ParticleGridTransfer<dim>::ContactFields::normals);
 
   double         nodal_mass = 0, nodal_volume = 0;
   Tensor<1, dim> nodal_momentum, gradient_sum;

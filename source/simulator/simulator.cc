@@ -473,11 +473,15 @@ namespace gmpm
 
 
   template <int dim>
-  bool
+  typename ParticleGridTransfer<dim>::ContactFields
   Simulator<dim>::contact_fields() const
   {
-    return contact != nullptr ||
-           prm.boundary.wall_detection == parameters::ContactDetection::gap;
+    using Fields = typename ParticleGridTransfer<dim>::ContactFields;
+    const bool gap =
+      (contact && prm.contact.detection == parameters::ContactDetection::gap) ||
+      prm.boundary.wall_detection == parameters::ContactDetection::gap;
+    return gap ? Fields::normals_and_offsets :
+                 (contact ? Fields::normals : Fields::none);
   }
 
 

@@ -91,8 +91,9 @@ namespace gmpm
 
   template <int dim>
   void
-  ParticleGridTransfer<dim>::particles_to_grid(Grains    &grains,
-                                               const bool contact_fields) const
+  ParticleGridTransfer<dim>::particles_to_grid(
+    Grains             &grains,
+    const ContactFields contact_fields) const
   {
     using PP = PointProperties<dim>;
     for (auto &grain : grains)
@@ -122,7 +123,8 @@ namespace gmpm
           }
       }
 
-    if (contact_fields)
+    const bool offsets = contact_fields == ContactFields::normals_and_offsets;
+    if (contact_fields != ContactFields::none)
       {
         std::vector<double *> gradient(grains.size()), volume(grains.size()),
           offset(grains.size());
@@ -147,8 +149,9 @@ namespace gmpm
                   grad[i] += m_p * c.shape_grad[k][d]; // Eq. (48)
                   vol[i] += V_p * c.shape_value[k];    // Eq. (55)
                   // x_p - x_k from the cell, so periodic sides need no care.
-                  off[i] += m_p * c.shape_value[k] *
-                            (c.xi[d] - double((k >> d) & 1)) * h[d];
+                  if (offsets)
+                    off[i] += m_p * c.shape_value[k] *
+                              (c.xi[d] - double((k >> d) & 1)) * h[d];
                 }
           }
       }
@@ -157,12 +160,13 @@ namespace gmpm
       {
         std::vector<typename GrainField<dim>::Vector *> vectors = {
           &grain->mass(), &grain->momentum()};
-        if (contact_fields)
+        if (contact_fields != ContactFields::none)
           {
             vectors.push_back(&grain->mass_gradient());
             vectors.push_back(&grain->point_volume());
-            vectors.push_back(&grain->mass_offset());
           }
+        if (offsets)
+          vectors.push_back(&grain->mass_offset());
         for (auto *v : vectors)
           grain->assemble(*v);
         grain->velocity_from_momentum(grain->momentum(), grain->velocity());

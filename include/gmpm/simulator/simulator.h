@@ -97,8 +97,8 @@ namespace gmpm
     current_time() const;
 
   private:
-    /** Whether the transfer fills the fields of contact and gap checks. */
-    bool
+    /** The fields of contact and gap checks the transfer fills. */
+    typename ParticleGridTransfer<dim>::ContactFields
     contact_fields() const;
     double
     time_step(const double max_strain_rate) const;

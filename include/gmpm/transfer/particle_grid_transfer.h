@@ -46,14 +46,24 @@ namespace gmpm
     void
     locate(Grains &grains);
 
+    /** The nodal fields particles_to_grid() fills besides mass and momentum. */
+    enum class ContactFields
+    {
+      /** None: no contact in the scene. */
+      none,
+      /** The mass gradient (48) and point volume (55). */
+      normals,
+      /** Those and the mass offset of the gap checks (Contact detection). */
+      normals_and_offsets
+    };
+
     /**
      * Eqs. (36)-(37) with the lumped mass: m_gi = sum_p m_p s_ip and
      * m_gi v_gi = sum_p m_p v_p s_ip, summed over ranks; then
-     * v_gi = momentum / mass with ghosts. With @p contact_fields also the
-     * mass gradient (48) and point volume (55) at the nodes.
+     * v_gi = momentum / mass with ghosts; and the @p contact_fields.
      */
     void
-    particles_to_grid(Grains &grains, const bool contact_fields) const;
+    particles_to_grid(Grains &grains, const ContactFields contact_fields) const;
 
     /**
      * Largest rate of strain (de/dt)_max of Eq. (120) over all points and
