@@ -76,10 +76,20 @@ void
 test_gravity()
 {
   using PP = gmpm::PointProperties<2>;
+  // A soft material (c_P about 1.2 m/s) keeps the fixed step far below the
+  // stability limit (alpha = 0.04); the box stays 0.1 m above the floor.
   write_file("free_fall.prm", R"(
 subsection Geometry
   set Upper corner = 1, 1
   set Number of cells = 16, 16
+end
+subsection Materials
+  subsection Material 1
+    set Density = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus = 1e3
+    set Poisson's ratio = 0.3
+  end
 end
 subsection Grains
   subsection Grain 1
@@ -103,7 +113,11 @@ end
   gmpm::parameters::RunParameters<2> prm;
   prm.read("free_fall.prm");
   gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
-  simulator.run();
+  simulator.initialize();
+  const auto n_points = simulator.material_points().n_global_points();
+  while (simulator.advance())
+    ;
+  simulator.finish();
   const double t = simulator.current_time();
   Tensor<1, 2> expected;
   expected[0]      = 0.1;
@@ -118,6 +132,9 @@ end
   max_error  = Utilities::MPI::max(max_error, MPI_COMM_WORLD);
   max_stress = Utilities::MPI::max(max_stress, MPI_COMM_WORLD);
   deallog << "free fall: t = " << t << std::endl;
+  deallog << "  every point kept (" << n_points << "): "
+          << check(simulator.material_points().n_global_points() == n_points)
+          << std::endl;
   deallog << "  |v - (v0 + g t)| < 1e-12 m/s: " << check(max_error < 1e-12)
           << std::endl;
   deallog << "  |stress| < 1e-6 Pa: " << check(max_stress < 1e-6) << std::endl;
