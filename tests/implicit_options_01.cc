@@ -18,7 +18,7 @@ main(int argc, char **argv)
   MPILogInit                                             log(argc, argv);
   const std::vector<std::pair<std::string, std::string>> options = {
     {"Eisenstat-Walker", "set Forcing term method = Eisenstat-Walker"},
-    {"diagonal reused over 5 steps", "set Jacobi diagonal interval = 5"},
+    {"diagonal reused over 5 steps", "set Preconditioner rebuild interval = 5"},
     {"one Jacobi sweep", "set Jacobi sweeps = 1"},
     {"theta = 0.75", "set Theta = 0.75"}};
   unsigned int n = 0;

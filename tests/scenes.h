@@ -55,22 +55,24 @@ subsection Output
 /**
  * Write the rebounding grain of Section 8.3 (as prm/rebounding_grain.prm:
  * HMX disk of radius 4.5 dx at -100 m/s between rigid walls on 17 x 17
- * cells) to @p name, output to @p directory, with the extra entries
- * @p time_integration and @p material in those subsections and the extra
- * subsections @p subsections.
+ * cells, or @p cells x @p cells of the same domain) to @p name, output to
+ * @p directory, with the extra entries @p time_integration and @p material
+ * in those subsections and the extra subsections @p subsections.
  */
 inline void
 write_rebounding_grain(const std::string &name,
                        const std::string &directory,
                        const std::string &time_integration,
                        const std::string &subsections = "",
-                       const std::string &material    = "")
+                       const std::string &material    = "",
+                       const std::string &cells       = "17")
 {
   write_file(name,
              R"(
 subsection Geometry
   set Upper corner = 1.38006e-4, 1.38006e-4
-  set Number of cells = 17, 17
+  set Number of cells = )" +
+               cells + ", " + cells + R"(
 end
 subsection Materials
   subsection Material 1

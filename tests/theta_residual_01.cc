@@ -61,6 +61,31 @@ public:
   {
     return system.fallback_diagonal(i);
   }
+  unsigned int
+  unknowns_per_node() const override
+  {
+    return system.unknowns_per_node();
+  }
+  Lattice
+  lattice() const override
+  {
+    return system.lattice();
+  }
+  Location
+  location(const unsigned int i) const override
+  {
+    return system.location(i);
+  }
+  /** Column c is unknown c: every row it changes (serial numbering). */
+  void
+  jacobian_entries(const unsigned int        c,
+                   const double             *difference,
+                   std::vector<MatrixEntry> &entries) override
+  {
+    for (unsigned int i = 0; i < n_local_unknowns(); ++i)
+      if (difference[i] != 0)
+        entries.push_back({i, c, difference[i]});
+  }
   NonlinearSystem &system;
   unsigned int     evaluations = 0;
 };
@@ -80,6 +105,13 @@ public:
   n_colours() const override
   {
     return system.n_colours();
+  }
+  void
+  jacobian_entries(const unsigned int        c,
+                   const double             *difference,
+                   std::vector<MatrixEntry> &entries) override
+  {
+    system.jacobian_entries(c, difference, entries);
   }
 };
 
@@ -157,7 +189,7 @@ end
                                     walls,
                                     prescribed,
                                     gmpm::BodyForce<dim>(prm.time),
-                                    grid.n_node_colours(),
+                                    grid,
                                     grains,
                                     dt,
                                     0.5);

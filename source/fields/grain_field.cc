@@ -169,6 +169,14 @@ namespace gmpm
 
 
   template <int dim>
+  const std::array<unsigned int, dim> &
+  GrainField<dim>::dof_node_index(const unsigned int i) const
+  {
+    return grid_nodes.node_index(grid_index[i] / dim);
+  }
+
+
+  template <int dim>
   unsigned int
   GrainField<dim>::dof_colour(const unsigned int i) const
   {

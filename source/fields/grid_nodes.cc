@@ -58,6 +58,7 @@ namespace gmpm
     cell_node_table.assign(grid.triangulation().n_active_cells() * n_vertices,
                            numbers::invalid_unsigned_int);
     colour.assign(n_local, 0);
+    index.resize(n_local);
     sides.assign(n_local, 0);
     owner.assign(n_local, nodes.this_mpi_process());
     unsigned int ghost = nodes.locally_owned_size() / dim;
@@ -80,6 +81,7 @@ namespace gmpm
               Assert(local % dim == 0, ExcInternalError());
               cell_node[k]         = local / dim;
               colour[cell_node[k]] = grid.node_colour(cell->vertex(k));
+              index[cell_node[k]]  = grid.node_index(cell->vertex(k));
             }
           for (const unsigned int f : cell->face_indices())
             if (cell->at_boundary(f))
@@ -106,6 +108,14 @@ namespace gmpm
   GridNodes<dim>::n_local_nodes() const
   {
     return colour.size();
+  }
+
+
+  template <int dim>
+  const std::array<unsigned int, dim> &
+  GridNodes<dim>::node_index(const unsigned int node) const
+  {
+    return index[node];
   }
 
 

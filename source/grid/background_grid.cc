@@ -212,15 +212,37 @@ namespace gmpm
 
 
   template <int dim>
+  std::array<unsigned int, dim>
+  BackgroundGrid<dim>::node_index(const Point<dim> &vertex) const
+  {
+    std::array<unsigned int, dim> index;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        index[d] = std::lround((vertex[d] - lower[d]) / h[d]);
+        if (periodic[d])
+          index[d] %= n_cells[d];
+      }
+    return index;
+  }
+
+
+  template <int dim>
+  unsigned int
+  BackgroundGrid<dim>::n_cells_along(const unsigned int d) const
+  {
+    return n_cells[d];
+  }
+
+
+  template <int dim>
   unsigned int
   BackgroundGrid<dim>::node_colour(const Point<dim> &vertex) const
   {
-    unsigned int colour = 0, stride = 1;
+    const std::array<unsigned int, dim> index  = node_index(vertex);
+    unsigned int                        colour = 0, stride = 1;
     for (unsigned int d = 0; d < dim; ++d)
       {
-        unsigned int i = std::lround((vertex[d] - lower[d]) / h[d]);
-        if (periodic[d])
-          i %= n_cells[d];
+        const unsigned int i = index[d];
         // Node n - 1 neighbours node 0 across a periodic side.
         const unsigned int c =
           (n_node_colours(d) == 4 && i == n_cells[d] - 1) ? 3 : i % 3;

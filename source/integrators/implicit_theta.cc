@@ -16,7 +16,7 @@ namespace gmpm
     Walls<dim>                       &walls,
     PrescribedMotion<dim>            &prescribed_motion,
     const BodyForce<dim>             &body_force,
-    const unsigned int                n_node_colours,
+    const BackgroundGrid<dim>        &grid,
     const parameters::ImplicitSolver &parameters,
     const MPI_Comm                    communicator,
     TimerOutput                      &timer)
@@ -25,7 +25,7 @@ namespace gmpm
     , walls(walls)
     , prescribed_motion(prescribed_motion)
     , body_force(body_force)
-    , n_node_colours(n_node_colours)
+    , grid(grid)
     , parameters(parameters)
     , solver(parameters, communicator)
     , timer(timer)
@@ -54,18 +54,19 @@ namespace gmpm
                                                         walls,
                                                         prescribed_motion,
                                                         body_force,
-                                                        n_node_colours,
+                                                        grid,
                                                         grains,
                                                         dt,
                                                         theta);
         x        = residual->initial_guess();
-        if (!jacobi_diagonal.valid || std::abs(dt / diagonal_dt - 1) > 0.1 ||
-            steps_since_probing >= parameters.jacobi_diagonal_interval ||
-            !residual->has_layout(diagonal_layout))
+        if (!preconditioner.valid() ||
+            std::abs(dt / preconditioner_dt - 1) > 0.1 ||
+            steps_since_probing >= parameters.rebuild_interval ||
+            !residual->has_layout(preconditioner_layout))
           {
-            jacobi_diagonal.valid = false;
-            diagonal_dt           = dt;
-            diagonal_layout       = residual->unknown_layout();
+            preconditioner.invalidate();
+            preconditioner_dt     = dt;
+            preconditioner_layout = residual->unknown_layout();
             steps_since_probing   = 0;
           }
         const solvers::SolveReport attempt =
@@ -73,10 +74,11 @@ namespace gmpm
                        x,
                        parameters.characteristic_velocity *
                          residual->total_mass(),
-                       jacobi_diagonal);
+                       preconditioner);
         totals.newton_iterations += attempt.newton_iterations;
         totals.linear_iterations += attempt.linear_iterations;
         totals.residual_evaluations += attempt.residual_evaluations;
+        totals.preconditioner_builds += attempt.preconditioner_builds;
         totals.relative_residual = attempt.relative_residual;
         if (attempt.converged)
           {

@@ -12,7 +12,7 @@ namespace gmpm
     const Walls<dim>            &walls,
     const PrescribedMotion<dim> &prescribed_motion,
     const BodyForce<dim>        &body_force,
-    const unsigned int           n_node_colours,
+    const BackgroundGrid<dim>   &grid,
     Grains                      &grains,
     const double                 dt,
     const double                 theta)
@@ -21,7 +21,7 @@ namespace gmpm
     , walls(walls)
     , prescribed_motion(prescribed_motion)
     , body_force(body_force)
-    , n_node_colours(n_node_colours)
+    , grid(grid)
     , grains(grains)
     , dt(dt)
     , theta(theta)
@@ -117,7 +117,7 @@ namespace gmpm
   {
     // With the frozen centre-of-mass velocity (114) grains decouple, so
     // every grain uses the same colours.
-    return n_node_colours * dim;
+    return grid.n_node_colours() * dim;
   }
 
 
@@ -126,6 +126,134 @@ namespace gmpm
   ThetaResidual<dim>::fallback_diagonal(const unsigned int j) const
   {
     return grains[unknowns[j].grain]->mass().local_element(unknowns[j].dof);
+  }
+
+
+  template <int dim>
+  unsigned int
+  ThetaResidual<dim>::unknowns_per_node() const
+  {
+    return dim;
+  }
+
+
+  template <int dim>
+  solvers::NonlinearSystem::Lattice
+  ThetaResidual<dim>::lattice() const
+  {
+    Lattice l;
+    l.dim = dim;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        l.n_cells[d]  = grid.n_cells_along(d);
+        l.periodic[d] = grid.is_periodic(d);
+        l.spacing[d]  = grid.cell_size()[d];
+      }
+    return l;
+  }
+
+
+  template <int dim>
+  solvers::NonlinearSystem::Location
+  ThetaResidual<dim>::location(const unsigned int j) const
+  {
+    const Unknown                       &u = unknowns[j];
+    Location                             l{u.grain, {{0, 0, 0}}, u.dof % dim};
+    const std::array<unsigned int, dim> &node =
+      grains[u.grain]->dof_node_index(u.dof);
+    std::copy(node.begin(), node.end(), l.node.begin());
+    return l;
+  }
+
+
+  template <int dim>
+  void
+  ThetaResidual<dim>::number_unknowns()
+  {
+    if (grains.empty())
+      return;
+    const MPI_Comm     communicator = grains[0]->mass().get_mpi_communicator();
+    const std::int64_t n_local_unknowns = unknowns.size();
+    std::int64_t       offset           = 0;
+    MPI_Exscan(
+      &n_local_unknowns, &offset, 1, MPI_INT64_T, MPI_SUM, communicator);
+    if (Utilities::MPI::this_mpi_process(communicator) == 0)
+      offset = 0;
+    // Global index + 1 and colour + 1 on the owned unknowns; distribute()
+    // hands them to ghosts and periodic images, 0 stays "no unknown".
+    std::vector<typename GrainField<dim>::Vector> index(grains.size()),
+      colour(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        index[g].reinit(grains[g]->mass());
+        colour[g].reinit(grains[g]->mass());
+      }
+    for (unsigned int j = 0; j < unknowns.size(); ++j)
+      {
+        const Unknown &u                     = unknowns[j];
+        index[u.grain].local_element(u.dof)  = double(offset + j + 1);
+        colour[u.grain].local_element(u.dof) = this->colour(j) + 1.;
+      }
+    unknown_index.resize(grains.size());
+    unknown_colour.resize(grains.size());
+    cell_dofs.resize(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        grains[g]->distribute(index[g]);
+        grains[g]->distribute(colour[g]);
+        const unsigned int n_local =
+          index[g].locally_owned_size() +
+          index[g].get_partitioner()->n_ghost_indices();
+        unknown_index[g].resize(n_local);
+        unknown_colour[g].resize(n_local);
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            unknown_index[g][i]  = std::int64_t(index[g].local_element(i)) - 1;
+            unknown_colour[g][i] = int(colour[g].local_element(i)) - 1;
+          }
+        cell_dofs[g].clear();
+        for (const unsigned int cell : grains[g]->owned_cells())
+          cell_dofs[g].push_back(grains[g]->cell_dofs(cell));
+      }
+  }
+
+
+  template <int dim>
+  void
+  ThetaResidual<dim>::jacobian_entries(const unsigned int        c,
+                                       const double             *difference,
+                                       std::vector<MatrixEntry> &entries)
+  {
+    if (unknown_index.size() != grains.size())
+      number_unknowns();
+    std::vector<typename GrainField<dim>::Vector> column(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      column[g].reinit(grains[g]->mass());
+    for (unsigned int j = 0; j < unknowns.size(); ++j)
+      column[unknowns[j].grain].local_element(unknowns[j].dof) = difference[j];
+    constexpr unsigned int dofs_per_cell = GrainField<dim>::dofs_per_cell;
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        grains[g]->distribute(column[g]);
+        const std::vector<std::int64_t> &index  = unknown_index[g];
+        const std::vector<int>          &colour = unknown_colour[g];
+        // A row has one column of colour c: the cells around its node find
+        // it once each, so a row is done after the first.
+        std::vector<bool> done(index.size(), false);
+        for (const unsigned int *dofs : cell_dofs[g])
+          {
+            for (unsigned int l = 0; l < dofs_per_cell; ++l)
+              if (colour[dofs[l]] == int(c))
+                for (unsigned int k = 0; k < dofs_per_cell; ++k)
+                  if (index[dofs[k]] >= 0 && !done[dofs[k]])
+                    {
+                      entries.push_back({index[dofs[k]],
+                                         index[dofs[l]],
+                                         column[g].local_element(dofs[k])});
+                      done[dofs[k]] = true;
+                    }
+          }
+      }
   }
 
 

@@ -1,6 +1,8 @@
 #include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/parameters/pattern_tools.h>
 
+#include <map>
+
 namespace gmpm
 {
   namespace parameters
@@ -61,12 +63,29 @@ namespace gmpm
                           "V_char) (-), > 0.");
         prm.declare_entry("Preconditioner",
                           "weighted Jacobi",
-                          Patterns::Selection("none|weighted Jacobi"),
-                          "Right preconditioner of GMRES, Eq. (107): none, "
-                          "or weighted Jacobi sweeps (112) on the simplified "
+                          Patterns::Selection("none|weighted Jacobi|"
+                                              "algebraic multigrid|geometric "
+                                              "multigrid"),
+                          "Right preconditioner of GMRES, Eq. (107): none; "
+                          "weighted Jacobi sweeps (112) on the simplified "
                           "residual (114) with the diagonal found by probing "
-                          "(115). Without it, GMRES barely reduces the "
-                          "rows of nodes with tiny mass at grain edges.");
+                          "(115); or algebraic multigrid: one smoothed-"
+                          "aggregation V-cycle (Trilinos ML) on the Jacobian "
+                          "of the simplified residual, assembled by the same "
+                          "probes; or geometric multigrid: one V-cycle on "
+                          "that Jacobian with coarse levels of twice the "
+                          "spacing, bilinear prolongation P, coarse "
+                          "operators P^T A P, Chebyshev smoothing (degree 2) "
+                          "before and after each coarse correction and a "
+                          "direct solve on the coarsest level; nodes held by "
+                          "walls are solved first. The two multigrids need "
+                          "the same probes as weighted Jacobi, and "
+                          "converge GMRES in a few iterations at any grid "
+                          "size and step; weighted Jacobi is cheaper to "
+                          "build on small grids and short steps. Without a "
+                          "preconditioner, GMRES barely "
+                          "reduces the rows of nodes with tiny mass at grain "
+                          "edges.");
         prm.declare_entry("Jacobi sweeps",
                           "2",
                           Patterns::Integer(1),
@@ -76,17 +95,24 @@ namespace gmpm
                           "0.67",
                           Patterns::Double(),
                           "w in Eq. (112) (-), 0 < w <= 1.");
-        prm.declare_entry("Jacobi diagonal interval",
+        prm.declare_entry("Multigrid levels",
+                          "10",
+                          Patterns::Integer(2),
+                          "Most levels of the geometric multigrid, the grid "
+                          "of the run included; coarsening also stops when "
+                          "the coarsest level has at most 500 unknowns.");
+        prm.declare_entry("Preconditioner rebuild interval",
                           "1",
                           Patterns::Integer(1),
-                          "Time steps between probings of the weighted "
-                          "Jacobi diagonal (115), 18 residual evaluations "
-                          "in 2D; in between the last diagonal is reused "
-                          "while the unknowns stay the same and dt within "
-                          "10 %. 1 "
+                          "Time steps between probings of the "
+                          "preconditioner: the weighted Jacobi diagonal "
+                          "(115) or the multigrid's Jacobian, 9 dim "
+                          "residual evaluations in 2D, 27 dim in 3D. In "
+                          "between, the last one is reused while the "
+                          "unknowns stay the same and dt within 10 %. 1 "
                           "probes in every step; reuse saves residual "
                           "evaluations where contacts change slowly, but a "
-                          "stale diagonal slows GMRES at impacts.");
+                          "stale preconditioner slows GMRES at impacts.");
         prm.declare_entry("Maximum time step factor",
                           "2.5",
                           Patterns::Double(),
@@ -138,16 +164,21 @@ namespace gmpm
               "must satisfy 0 < gamma < 1.");
         perturbation = prm.get_double("Perturbation");
         check(perturbation > 0, "Perturbation", "must be > 0.");
-        preconditioner = prm.get("Preconditioner") == "none" ?
-                           Preconditioner::none :
-                           Preconditioner::weighted_jacobi;
-        jacobi_sweeps  = prm.get_integer("Jacobi sweeps");
-        jacobi_weight  = prm.get_double("Jacobi weight");
+        const std::string preconditioner_name = prm.get("Preconditioner");
+        const std::map<std::string, Preconditioner> preconditioners{
+          {"none", Preconditioner::none},
+          {"weighted Jacobi", Preconditioner::weighted_jacobi},
+          {"algebraic multigrid", Preconditioner::algebraic_multigrid},
+          {"geometric multigrid", Preconditioner::geometric_multigrid}};
+        preconditioner   = preconditioners.at(preconditioner_name);
+        multigrid_levels = prm.get_integer("Multigrid levels");
+        jacobi_sweeps    = prm.get_integer("Jacobi sweeps");
+        jacobi_weight    = prm.get_double("Jacobi weight");
         check(jacobi_weight > 0 && jacobi_weight <= 1,
               "Jacobi weight",
               "must satisfy 0 < w <= 1.");
-        jacobi_diagonal_interval = prm.get_integer("Jacobi diagonal interval");
-        max_time_step_factor     = prm.get_double("Maximum time step factor");
+        rebuild_interval = prm.get_integer("Preconditioner rebuild interval");
+        max_time_step_factor = prm.get_double("Maximum time step factor");
         check(max_time_step_factor > 0,
               "Maximum time step factor",
               "must be > 0.");

@@ -131,6 +131,11 @@ namespace gmpm
               energy,
               "work of the drivers on the driven grains so far (the change "
               "of their grid kinetic energy); in energy_balance");
+    s.declare("preconditioner_builds",
+              "",
+              "probings of the implicit preconditioner in the step leading "
+              "to this row (all attempts; Implicit solver/Preconditioner "
+              "rebuild interval)");
     return s;
   }
 } // namespace gmpm

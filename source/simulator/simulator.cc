@@ -48,7 +48,7 @@ namespace gmpm
                                              walls,
                                              prescribed_motion,
                                              BodyForce<dim>(prm.time),
-                                             grid.n_node_colours(),
+                                             grid,
                                              prm.implicit_solver,
                                              communicator,
                                              timer);
@@ -159,6 +159,7 @@ namespace gmpm
     s.set("newton_iterations", report.solver.newton_iterations);
     s.set("linear_iterations", report.solver.linear_iterations);
     s.set("residual_evaluations", report.solver.residual_evaluations);
+    s.set("preconditioner_builds", report.solver.preconditioner_builds);
     s.set("nonlinear_residual", report.solver.relative_residual);
     s.set("dt_halvings", report.failed_attempts.size());
     s.set("plastic_dissipation", ledger_totals.plastic_dissipation);
@@ -326,6 +327,7 @@ namespace gmpm
                          0,
                          0,
                          0,
+                         0,
                          0};
     next_output = prm.output.output_interval;
   }
@@ -363,6 +365,7 @@ namespace gmpm
     summary.newton_iterations += report.solver.newton_iterations;
     summary.linear_iterations += report.solver.linear_iterations;
     summary.residual_evaluations += report.solver.residual_evaluations;
+    summary.preconditioner_builds += report.solver.preconditioner_builds;
     summary.halvings += report.failed_attempts.size();
     time += dt;
     ++step;
@@ -436,6 +439,7 @@ namespace gmpm
                     summary.newton_iterations :
                   0.)
             << ", residual evaluations " << summary.residual_evaluations
+            << ", preconditioner builds " << summary.preconditioner_builds
             << ", dt halvings " << summary.halvings << std::endl;
     return summary;
   }

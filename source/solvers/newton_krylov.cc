@@ -1,4 +1,6 @@
+#include <gmpm/solvers/multigrid.h>
 #include <gmpm/solvers/newton_krylov.h>
+#include <gmpm/solvers/probed_jacobian.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -29,6 +31,47 @@ namespace gmpm
 {
   namespace solvers
   {
+    struct PreconditionerState::Data
+    {
+      bool         valid  = false;
+      unsigned int builds = 0;
+      /** Weighted Jacobi: the probed diagonal (115). */
+      std::vector<double> diagonal;
+      /** Multigrid: the probed Jacobian and the hierarchy built on it. */
+      std::unique_ptr<ProbedJacobian>  jacobian;
+      std::unique_ptr<Epetra_Operator> multigrid;
+    };
+
+
+    PreconditionerState::PreconditionerState()
+      : data(std::make_unique<Data>())
+    {}
+
+
+    PreconditionerState::~PreconditionerState() = default;
+
+
+    void
+    PreconditionerState::invalidate()
+    {
+      data->valid = false;
+    }
+
+
+    bool
+    PreconditionerState::valid() const
+    {
+      return data->valid;
+    }
+
+
+    unsigned int
+    PreconditionerState::n_builds() const
+    {
+      return data->builds;
+    }
+
+
     namespace
     {
       using Kind = NonlinearSystem::Residual;
@@ -73,6 +116,28 @@ namespace gmpm
         fallback_diagonal(const unsigned int i) const override
         {
           return system.fallback_diagonal(i);
+        }
+        unsigned int
+        unknowns_per_node() const override
+        {
+          return system.unknowns_per_node();
+        }
+        Lattice
+        lattice() const override
+        {
+          return system.lattice();
+        }
+        Location
+        location(const unsigned int i) const override
+        {
+          return system.location(i);
+        }
+        void
+        jacobian_entries(const unsigned int        c,
+                         const double             *difference,
+                         std::vector<MatrixEntry> &entries) override
+        {
+          system.jacobian_entries(c, difference, entries);
         }
 
         unsigned int evaluations = 0;
@@ -263,23 +328,23 @@ namespace gmpm
 
 
       /**
-       * Weighted Jacobi, Eq. (112), on the simplified residual (114):
-       * y^s = y^s-1 + w D^-1 (V - M y^s-1) from y^0 = 0, with M y the
-       * finite difference (113) about the Newton iterate and D probed
-       * (115) in the first Newton iteration of the solve, unless the
-       * caller's diagonal is still valid.
+       * The part of the preconditioners common to all kinds: the base point
+       * x and F~(x) of the simplified residual, set in every Newton
+       * iteration, and the state kept between solves, built when invalid.
        */
-      class JacobiPreconditioner : public MatrixFreeOperator,
-                                   public NOX::Epetra::Interface::Preconditioner
+      class SimplifiedResidualPreconditioner
+        : public MatrixFreeOperator,
+          public NOX::Epetra::Interface::Preconditioner
       {
       public:
-        JacobiPreconditioner(const Epetra_Map                 &map,
-                             Residual                         &residual,
-                             const parameters::ImplicitSolver &parameters,
-                             const MPI_Comm                    communicator,
-                             JacobiDiagonal                   &diagonal)
+        SimplifiedResidualPreconditioner(
+          const Epetra_Map                 &map,
+          Residual                         &residual,
+          const parameters::ImplicitSolver &parameters,
+          const MPI_Comm                    communicator,
+          PreconditionerState::Data        &state)
           : MatrixFreeOperator(map, residual, parameters, communicator)
-          , diagonal(diagonal)
+          , state(state)
         {}
 
         bool
@@ -289,20 +354,19 @@ namespace gmpm
         {
           base_x = to_std(x);
           // F at x (normally the cached evaluation at the iterate) fixes
-          // what F~ keeps; F~(x) is the base of Eq. (113).
+          // what F~ keeps; F~(x) is the base of Eq. (113), needed to build
+          // and, by weighted Jacobi with several sweeps, to apply.
           residual.residual_at(base_x);
-          base_F.resize(base_x.size());
-          residual.evaluate(base_x, base_F, Kind::simplified);
-          if (!diagonal.valid)
+          if (!state.valid || applies_simplified_residual())
             {
-              diagonal.values =
-                probe_diagonal(residual.system,
-                               base_x,
-                               base_F,
-                               parameters.perturbation,
-                               parameters.characteristic_velocity,
-                               communicator);
-              diagonal.valid = true;
+              base_F.resize(base_x.size());
+              residual.evaluate(base_x, base_F, Kind::simplified);
+            }
+          if (!state.valid)
+            {
+              build();
+              state.valid = true;
+              ++state.builds;
             }
           return true;
         }
@@ -313,20 +377,47 @@ namespace gmpm
           return -1;
         }
 
+      protected:
+        /** Probe at base_x and build the state. */
+        virtual void
+        build() = 0;
+
+        /** Whether ApplyInverse() evaluates the simplified residual. */
+        virtual bool
+        applies_simplified_residual() const = 0;
+
+        std::vector<double>        base_x, base_F;
+        PreconditionerState::Data &state;
+      };
+
+
+      /**
+       * Weighted Jacobi, Eq. (112), on the simplified residual (114):
+       * y^s = y^s-1 + w D^-1 (V - M y^s-1) from y^0 = 0, with M y the
+       * finite difference (113) about the Newton iterate and D probed
+       * (115).
+       */
+      class JacobiPreconditioner : public SimplifiedResidualPreconditioner
+      {
+      public:
+        using SimplifiedResidualPreconditioner::
+          SimplifiedResidualPreconditioner;
+
         int
         ApplyInverse(const Epetra_MultiVector &X,
                      Epetra_MultiVector       &Y) const override
         {
-          const std::vector<double> V = to_std(X);
-          const double              w = parameters.jacobi_weight;
-          std::vector<double>       y(V.size()), My;
+          const std::vector<double>  V = to_std(X);
+          const std::vector<double> &D = state.diagonal;
+          const double               w = parameters.jacobi_weight;
+          std::vector<double>        y(V.size()), My;
           for (unsigned int i = 0; i < V.size(); ++i)
-            y[i] = w * V[i] / diagonal.values[i];
+            y[i] = w * V[i] / D[i];
           for (unsigned int s = 1; s < parameters.jacobi_sweeps; ++s)
             {
               difference(base_x, base_F, y, My, Kind::simplified);
               for (unsigned int i = 0; i < V.size(); ++i)
-                y[i] += w * (V[i] - My[i]) / diagonal.values[i];
+                y[i] += w * (V[i] - My[i]) / D[i];
             }
           for (int i = 0; i < Y.MyLength(); ++i)
             Y[0][i] = y[i];
@@ -334,8 +425,69 @@ namespace gmpm
         }
 
       private:
-        std::vector<double> base_x, base_F;
-        JacobiDiagonal     &diagonal;
+        bool
+        applies_simplified_residual() const override
+        {
+          return parameters.jacobi_sweeps > 1;
+        }
+
+        void
+        build() override
+        {
+          state.diagonal = probe_diagonal(residual.system,
+                                          base_x,
+                                          base_F,
+                                          parameters.perturbation,
+                                          parameters.characteristic_velocity,
+                                          communicator);
+        }
+      };
+
+
+      /**
+       * One multigrid V-cycle on the Jacobian of the simplified residual,
+       * assembled by probing (ProbedJacobian) at the first Newton iterate
+       * after the state became invalid.
+       */
+      class MultigridPreconditioner : public SimplifiedResidualPreconditioner
+      {
+      public:
+        using SimplifiedResidualPreconditioner::
+          SimplifiedResidualPreconditioner;
+
+        int
+        ApplyInverse(const Epetra_MultiVector &X,
+                     Epetra_MultiVector       &Y) const override
+        {
+          return state.multigrid->ApplyInverse(X, Y);
+        }
+
+      private:
+        bool
+        applies_simplified_residual() const override
+        {
+          return false;
+        }
+
+        void
+        build() override
+        {
+          state.multigrid.reset();
+          state.jacobian =
+            std::make_unique<ProbedJacobian>(residual.system,
+                                             base_x,
+                                             base_F,
+                                             parameters.perturbation,
+                                             parameters.characteristic_velocity,
+                                             communicator);
+          state.multigrid =
+            parameters.preconditioner ==
+                parameters::Preconditioner::algebraic_multigrid ?
+              algebraic_multigrid(*state.jacobian, residual.system) :
+              geometric_multigrid(*state.jacobian,
+                                  residual.system,
+                                  parameters.multigrid_levels);
+        }
       };
     } // namespace
 
@@ -351,8 +503,9 @@ namespace gmpm
     NewtonKrylov::solve(NonlinearSystem     &system,
                         std::vector<double> &x,
                         const double         F_scale,
-                        JacobiDiagonal      &diagonal) const
+                        PreconditionerState &state) const
     {
+      const unsigned int   builds_before = state.n_builds();
       SolveReport          report;
       const Epetra_MpiComm comm(communicator);
       const Epetra_Map     map(-1, int(system.n_local_unknowns()), 0, comm);
@@ -404,17 +557,7 @@ namespace gmpm
       auto jacobian = Teuchos::rcp(
         new JacobianOperator(map, *residual, parameters, communicator));
       Teuchos::RCP<NOX::Epetra::LinearSystemAztecOO> linear_system;
-      if (parameters.preconditioner ==
-          parameters::Preconditioner::weighted_jacobi)
-        {
-          linear.set("Preconditioner", "User Defined");
-          linear.set("Preconditioner Reuse Policy", "Rebuild");
-          auto jacobi   = Teuchos::rcp(new JacobiPreconditioner(
-            map, *residual, parameters, communicator, diagonal));
-          linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
-            printing, linear, jacobian, jacobian, jacobi, jacobi, clone));
-        }
-      else
+      if (parameters.preconditioner == parameters::Preconditioner::none)
         {
           linear.set("Preconditioner", "None");
           const Teuchos::RCP<NOX::Epetra::Interface::Required> required =
@@ -424,6 +567,24 @@ namespace gmpm
           const Teuchos::RCP<Epetra_Operator> op = jacobian;
           linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
             printing, linear, required, interface, op, clone));
+        }
+      else
+        {
+          linear.set("Preconditioner", "User Defined");
+          linear.set("Preconditioner Reuse Policy", "Rebuild");
+          Teuchos::RCP<SimplifiedResidualPreconditioner> preconditioner;
+          if (parameters.preconditioner ==
+              parameters::Preconditioner::weighted_jacobi)
+            preconditioner = Teuchos::rcp(new JacobiPreconditioner(
+              map, *residual, parameters, communicator, *state.data));
+          else
+            preconditioner = Teuchos::rcp(new MultigridPreconditioner(
+              map, *residual, parameters, communicator, *state.data));
+          const Teuchos::RCP<NOX::Epetra::Interface::Preconditioner> interface =
+            preconditioner;
+          const Teuchos::RCP<Epetra_Operator> op = preconditioner;
+          linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
+            printing, linear, jacobian, jacobian, interface, op, clone));
         }
       auto group = Teuchos::rcp(
         new NOX::Epetra::Group(printing, residual, clone, linear_system));
@@ -456,6 +617,7 @@ namespace gmpm
       report.linear_iterations =
         linear.sublist("Output").get("Total Number of Linear Iterations", 0);
       report.residual_evaluations          = residual->system.evaluations;
+      report.preconditioner_builds         = state.n_builds() - builds_before;
       const NOX::Abstract::Group &solution = solver->getSolutionGroup();
       report.relative_residual =
         solution.isF() ? solution.getNormF() / F_scale : NAN;

@@ -31,18 +31,18 @@ namespace gmpm
     }
 
 
-    std::vector<double>
-    probe_diagonal(NonlinearSystem           &system,
-                   const std::vector<double> &x,
-                   const std::vector<double> &F0,
-                   const double               b,
-                   const double               v_char,
-                   const MPI_Comm             communicator)
+    void
+    for_each_probe(
+      NonlinearSystem           &system,
+      const std::vector<double> &x,
+      const std::vector<double> &F0,
+      const double               b,
+      const double               v_char,
+      const MPI_Comm             communicator,
+      const std::function<void(unsigned int, const std::vector<double> &)> &use)
     {
       const unsigned int  n = system.n_local_unknowns();
-      std::vector<double> F(n), probe(n), shifted(n);
-
-      std::vector<double> diagonal(n, 0.);
+      std::vector<double> F(n), probe(n), shifted(n), D(n);
       for (unsigned int c = 0; c < system.n_colours(); ++c)
         {
           for (unsigned int i = 0; i < n; ++i)
@@ -56,11 +56,36 @@ namespace gmpm
           system.residual(shifted.data(),
                           F.data(),
                           NonlinearSystem::Residual::simplified);
-          // Eq. (115): D_a = M e_a, all unit vectors of colour c at once.
           for (unsigned int i = 0; i < n; ++i)
-            if (probe[i] != 0)
-              diagonal[i] = (F[i] - F0[i]) / eps;
+            D[i] = (F[i] - F0[i]) / eps;
+          use(c, D);
         }
+    }
+
+
+    std::vector<double>
+    probe_diagonal(NonlinearSystem           &system,
+                   const std::vector<double> &x,
+                   const std::vector<double> &F0,
+                   const double               b,
+                   const double               v_char,
+                   const MPI_Comm             communicator)
+    {
+      const unsigned int  n = system.n_local_unknowns();
+      std::vector<double> diagonal(n, 0.);
+      for_each_probe(system,
+                     x,
+                     F0,
+                     b,
+                     v_char,
+                     communicator,
+                     [&](const unsigned int c, const std::vector<double> &D) {
+                       // Eq. (115): D_a = M e_a, all unit vectors of colour
+                       // c at once.
+                       for (unsigned int i = 0; i < n; ++i)
+                         if (system.colour(i) == c)
+                           diagonal[i] = D[i];
+                     });
       for (unsigned int i = 0; i < n; ++i)
         if (!(diagonal[i] > 0) || !std::isfinite(diagonal[i]))
           diagonal[i] = system.fallback_diagonal(i);

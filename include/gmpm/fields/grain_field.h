@@ -80,6 +80,10 @@ namespace gmpm
     rebuild(const std::vector<unsigned int> &cells,
             std::vector<unsigned int>       &grid_to_grain);
 
+    /** The sorted active cell indices of the locally owned footprint cells. */
+    const std::vector<unsigned int> &
+    owned_cells() const;
+
     /**
      * Local indices of the DoFs of a locally owned footprint cell
      * (node-major), or nullptr if the cell is not in the footprint.
@@ -183,6 +187,10 @@ namespace gmpm
     unsigned int
     dof_colour(const unsigned int i) const;
 
+    /** BackgroundGrid::node_index() of the node of local DoF @p i. */
+    const std::array<unsigned int, dim> &
+    dof_node_index(const unsigned int i) const;
+
     const std::vector<WallDof> &
     wall_dofs() const;
 
@@ -245,6 +253,14 @@ namespace gmpm
       return nullptr;
     return cell_dof_table.data() +
            (cell - footprint_cells.begin()) * dofs_per_cell;
+  }
+
+
+  template <int dim>
+  inline const std::vector<unsigned int> &
+  GrainField<dim>::owned_cells() const
+  {
+    return footprint_cells;
   }
 
 

@@ -67,6 +67,10 @@ namespace gmpm
     unsigned int
     node_colour(const unsigned int node) const;
 
+    /** BackgroundGrid::node_index() of a local node. */
+    const std::array<unsigned int, dim> &
+    node_index(const unsigned int node) const;
+
     /** Bit s is set if the local node lies on side s of the domain. */
     unsigned int
     node_sides(const unsigned int node) const;
@@ -115,10 +119,11 @@ namespace gmpm
     Vector             volume;
     PeriodicNodes<dim> periodic_nodes;
 
-    std::vector<unsigned int> cell_node_table;
-    std::vector<unsigned int> colour;
-    std::vector<unsigned int> sides;
-    std::vector<unsigned int> owner;
+    std::vector<unsigned int>                  cell_node_table;
+    std::vector<unsigned int>                  colour;
+    std::vector<std::array<unsigned int, dim>> index;
+    std::vector<unsigned int>                  sides;
+    std::vector<unsigned int>                  owner;
   };
 } // namespace gmpm
 

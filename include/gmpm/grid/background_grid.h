@@ -93,6 +93,18 @@ namespace gmpm
     unsigned int
     node_colour(const Point<dim> &vertex) const;
 
+    /**
+     * Integer coordinates of the grid node at @p vertex: node i along
+     * direction d lies at lower + i h_d; in a periodic direction i is taken
+     * modulo the number of cells.
+     */
+    std::array<unsigned int, dim>
+    node_index(const Point<dim> &vertex) const;
+
+    /** Cells along direction @p d. */
+    unsigned int
+    n_cells_along(const unsigned int d) const;
+
     /** Number of node colours. */
     unsigned int
     n_node_colours() const;

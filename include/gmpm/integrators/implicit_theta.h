@@ -23,8 +23,8 @@ namespace gmpm
    * v^theta (42). If Newton fails, dt is halved and the step retried from
    * the same committed state (Section 8.2), up to 'Maximum halvings'
    * times; after that the step throws a message naming the time, dt and
-   * the failure. The probed Jacobi diagonal is reused for 'Jacobi
-   * diagonal interval' steps while the unknowns stay the same and dt
+   * the failure. The probed preconditioner is reused for 'Preconditioner
+   * rebuild interval' steps while the unknowns stay the same and dt
    * within 10 %.
    */
   template <int dim>
@@ -39,7 +39,7 @@ namespace gmpm
                   Walls<dim>                       &walls,
                   PrescribedMotion<dim>            &prescribed_motion,
                   const BodyForce<dim>             &body_force,
-                  const unsigned int                n_node_colours,
+                  const BackgroundGrid<dim>        &grid,
                   const parameters::ImplicitSolver &parameters,
                   const MPI_Comm                    communicator,
                   TimerOutput                      &timer);
@@ -53,15 +53,15 @@ namespace gmpm
     Walls<dim>                       &walls;
     PrescribedMotion<dim>            &prescribed_motion;
     const BodyForce<dim>              body_force;
-    const unsigned int                n_node_colours;
+    const BackgroundGrid<dim>        &grid;
     const parameters::ImplicitSolver &parameters;
     const solvers::NewtonKrylov       solver;
     TimerOutput                      &timer;
-    /** The Jacobi diagonal, with the dt and unknowns it was probed for. */
-    solvers::JacobiDiagonal   jacobi_diagonal;
-    double                    diagonal_dt = 0;
-    std::vector<unsigned int> diagonal_layout;
-    unsigned int              steps_since_probing = 0;
+    /** The preconditioner, with the dt and unknowns it was probed for. */
+    solvers::PreconditionerState preconditioner;
+    double                       preconditioner_dt = 0;
+    std::vector<unsigned int>    preconditioner_layout;
+    unsigned int                 steps_since_probing = 0;
   };
 } // namespace gmpm
 

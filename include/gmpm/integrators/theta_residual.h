@@ -46,14 +46,13 @@ namespace gmpm
 
     /**
      * The walls and prescribed motion must be set to time n + theta.
-     * @p n_node_colours as BackgroundGrid::n_node_colours().
      */
     ThetaResidual(ParticleGridTransfer<dim>   &transfer,
                   GrainContact<dim>           *contact,
                   const Walls<dim>            &walls,
                   const PrescribedMotion<dim> &prescribed_motion,
                   const BodyForce<dim>        &body_force,
-                  const unsigned int           n_node_colours,
+                  const BackgroundGrid<dim>   &grid,
                   Grains                      &grains,
                   const double                 dt,
                   const double                 theta);
@@ -73,6 +72,29 @@ namespace gmpm
     /** The lumped mass m_gi: the Jacobian's diagonal as dt -> 0. */
     double
     fallback_diagonal(const unsigned int i) const override;
+
+    /** dim: the unknowns are numbered node by node. */
+    unsigned int
+    unknowns_per_node() const override;
+
+    /** The background grid. */
+    Lattice
+    lattice() const override;
+
+    /** Block: the grain. */
+    Location
+    location(const unsigned int i) const override;
+
+    /**
+     * The entries couple the DoFs of one footprint cell of one grain: the
+     * simplified residual corrects each grain on its own (Eq. (114)), and
+     * the internal force at node i depends on the velocities of the nodes
+     * of the cells around i only (Eqs. (38)-(41)).
+     */
+    void
+    jacobian_entries(const unsigned int        c,
+                     const double             *difference,
+                     std::vector<MatrixEntry> &entries) override;
 
     /** The predictor v^theta = v^0 at the unknowns. */
     std::vector<double>
@@ -125,11 +147,25 @@ namespace gmpm
     const Walls<dim>            &walls;
     const PrescribedMotion<dim> &prescribed_motion;
     const BodyForce<dim>         body_force;
-    const unsigned int           n_node_colours;
+    const BackgroundGrid<dim>   &grid;
     Grains                      &grains;
     const double                 dt;
     const double                 theta;
     std::vector<Unknown>         unknowns;
+    /**
+     * For every grain and local DoF (owned, ghost and periodic image), the
+     * global index of the unknown it stands for and that unknown's colour
+     * (-1 where there is none), made by number_unknowns() on first use.
+     */
+    std::vector<std::vector<std::int64_t>> unknown_index;
+    std::vector<std::vector<int>>          unknown_colour;
+    /** Per grain, the DoFs of its locally owned footprint cells. */
+    std::vector<std::vector<const unsigned int *>> cell_dofs;
+
+    /** Fill unknown_index, unknown_colour and cell_dofs. Collective. */
+    void
+    number_unknowns();
+
     /** Recorded at newton evaluations, replayed at perturbed ones. */
     ContactDecisions decisions;
   };

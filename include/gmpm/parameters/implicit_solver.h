@@ -21,7 +21,17 @@ namespace gmpm
     {
       none,
       /** Weighted Jacobi on the simplified residual, Section 7.1. */
-      weighted_jacobi
+      weighted_jacobi,
+      /**
+       * Smoothed-aggregation algebraic multigrid (Trilinos ML) on the
+       * probed Jacobian of the simplified residual.
+       */
+      algebraic_multigrid,
+      /**
+       * Galerkin geometric multigrid on the probed Jacobian: levels of
+       * twice the grid spacing, bilinear prolongation, weighted Jacobi.
+       */
+      geometric_multigrid
     };
 
     /**
@@ -49,8 +59,10 @@ namespace gmpm
       unsigned int   jacobi_sweeps;
       /** w in Eq. (112). */
       double jacobi_weight;
-      /** Steps between probings of the Jacobi diagonal (115). */
-      unsigned int jacobi_diagonal_interval;
+      /** Most levels of the geometric multigrid, the fine one included. */
+      unsigned int multigrid_levels;
+      /** Steps between probings of the preconditioner. */
+      unsigned int rebuild_interval;
       /** k in dt <= k dt_exp (Tables III, V, VII). */
       double max_time_step_factor;
       /** Halvings of dt allowed in one step after Newton fails (8.2). */

@@ -44,6 +44,7 @@ namespace gmpm
     unsigned long long newton_iterations;
     unsigned long long linear_iterations;
     unsigned long long residual_evaluations;
+    unsigned long long preconditioner_builds;
     unsigned long long halvings;
   };
 

@@ -4,6 +4,7 @@
 #include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/solvers/nonlinear_system.h>
 
+#include <memory>
 #include <mpi.h>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ namespace gmpm
       unsigned int newton_iterations    = 0;
       unsigned int linear_iterations    = 0;
       unsigned int residual_evaluations = 0;
+      /** Preconditioner builds (probings) in this solve. */
+      unsigned int preconditioner_builds = 0;
       /** ||F||_2 / F_scale at the last iterate, Eq. (96). */
       double relative_residual = 0;
       /** Why the solve failed (empty if converged). */
@@ -27,14 +30,35 @@ namespace gmpm
 
 
     /**
-     * The probed weighted Jacobi diagonal (115), kept by the caller between
-     * solves. valid must be the same on every rank; the solver probes when
-     * it is false and then sets it.
+     * What the preconditioner keeps between solves: the probed weighted
+     * Jacobi diagonal (115), or the probed Jacobian and its multigrid
+     * hierarchy. The caller invalidates it; a solve that finds it invalid
+     * probes and builds it again in its first Newton iteration. Whether it
+     * is valid must be the same on every rank.
      */
-    struct JacobiDiagonal
+    class PreconditionerState
     {
-      std::vector<double> values;
-      bool                valid = false;
+    public:
+      PreconditionerState();
+      ~PreconditionerState();
+
+      /** The next solve builds the preconditioner anew. */
+      void
+      invalidate();
+
+      bool
+      valid() const;
+
+      /** Builds so far (the same on every rank). */
+      unsigned int
+      n_builds() const;
+
+      /** What is kept, defined with the solver (it holds Trilinos types). */
+      struct Data;
+
+    private:
+      friend class NewtonKrylov;
+      std::unique_ptr<Data> data;
     };
 
 
@@ -43,8 +67,9 @@ namespace gmpm
      * with full steps; GMRES (AztecOO) on J dv = -F with J r from the
      * finite difference (101)-(102) and at most 'Maximum linear
      * iterations' Krylov vectors; forcing term (103)-(104); optionally
-     * right-preconditioned by weighted Jacobi (107)-(115). Trilinos types
-     * stay in the implementation.
+     * right-preconditioned (107) by weighted Jacobi (112)-(115) or by a
+     * multigrid V-cycle on the probed Jacobian of the simplified residual
+     * (ProbedJacobian). Trilinos types stay in the implementation.
      */
     class NewtonKrylov
     {
@@ -54,15 +79,15 @@ namespace gmpm
 
       /**
        * Solve F(x) = 0 from the initial guess @p x (overwritten by the last
-       * iterate) until ||F||_2 < tol F_scale, Eq. (96), preconditioned with
-       * @p diagonal (used with the weighted Jacobi preconditioner only).
-       * Collective.
+       * iterate) until ||F||_2 < tol F_scale, Eq. (96), with the
+       * preconditioner kept in @p preconditioner (built if it is not
+       * valid). Collective.
        */
       SolveReport
       solve(NonlinearSystem     &system,
             std::vector<double> &x,
             const double         F_scale,
-            JacobiDiagonal      &diagonal) const;
+            PreconditionerState &preconditioner) const;
 
     private:
       const parameters::ImplicitSolver &parameters;

@@ -1,6 +1,9 @@
 #ifndef gmpm_solvers_nonlinear_system_h
 #define gmpm_solvers_nonlinear_system_h
 
+#include <array>
+#include <cstdint>
+#include <functional>
 #include <mpi.h>
 #include <vector>
 
@@ -16,6 +19,18 @@ namespace gmpm
     class NonlinearSystem
     {
     public:
+      /**
+       * One entry of the simplified residual's Jacobian, by global unknown
+       * index: the local unknowns of rank r are numbered after those of
+       * ranks 0, ..., r - 1.
+       */
+      struct MatrixEntry
+      {
+        std::int64_t row;
+        std::int64_t column;
+        double       value;
+      };
+
       /** Which residual to evaluate. */
       enum class Residual
       {
@@ -36,6 +51,33 @@ namespace gmpm
          * branch (for the preconditioner).
          */
         simplified
+      };
+
+      /**
+       * The uniform grid lattice the unknowns live on (for the geometric
+       * multigrid and the rigid-body modes of algebraic multigrid):
+       * directions 0, ..., dim - 1; a periodic direction has n_cells nodes
+       * with indices taken modulo n_cells.
+       */
+      struct Lattice
+      {
+        unsigned int                dim = 0;
+        std::array<unsigned int, 3> n_cells{{0, 0, 0}};
+        std::array<bool, 3>         periodic{{false, false, false}};
+        std::array<double, 3>       spacing{{0, 0, 0}};
+      };
+
+      /**
+       * Where a local unknown lives: its block (unknowns of different
+       * blocks never share a row of the simplified residual's Jacobian:
+       * the grains), the lattice index of its node and its velocity
+       * component.
+       */
+      struct Location
+      {
+        unsigned int                block;
+        std::array<unsigned int, 3> node;
+        unsigned int                component;
       };
 
       virtual ~NonlinearSystem() = default;
@@ -67,6 +109,34 @@ namespace gmpm
        */
       virtual double
       fallback_diagonal(const unsigned int i) const = 0;
+
+      /**
+       * Unknowns per node: consecutive local unknowns in blocks of this
+       * size belong to one node (the components of its velocity).
+       */
+      virtual unsigned int
+      unknowns_per_node() const = 0;
+
+      virtual Lattice
+      lattice() const = 0;
+
+      virtual Location
+      location(const unsigned int i) const = 0;
+
+      /**
+       * Append to @p entries the Jacobian entries of the simplified
+       * residual in the columns of colour @p c, read from @p difference:
+       * (F~(x + eps e_c) - F~(x)) / eps on the local unknowns, with e_c the
+       * sum of the unit vectors of colour c. Since no two unknowns of one
+       * colour share a row, entry i of the difference is J~_ij of the one
+       * column j of colour c that couples to row i. Rows may belong to
+       * other ranks, and an entry may be appended by several ranks (with
+       * the same value). Collective.
+       */
+      virtual void
+      jacobian_entries(const unsigned int        c,
+                       const double             *difference,
+                       std::vector<MatrixEntry> &entries) = 0;
     };
 
 
@@ -82,6 +152,25 @@ namespace gmpm
                            const double               b,
                            const double               v_char,
                            const MPI_Comm             communicator);
+
+    /**
+     * Probing of the simplified residual's Jacobian at @p x, Eq. (115):
+     * for each colour c, one simplified evaluation at x + eps e_c, with e_c
+     * the sum of the unit vectors of colour c and eps from
+     * finite_difference_step(), and @p use(c, D) with D = (F~(x + eps e_c)
+     * - @p F0) / eps on the local unknowns. @p F0 is the simplified
+     * residual at @p x, after a newton evaluation at @p x. Collective.
+     */
+    void
+    for_each_probe(NonlinearSystem           &system,
+                   const std::vector<double> &x,
+                   const std::vector<double> &F0,
+                   const double               b,
+                   const double               v_char,
+                   const MPI_Comm             communicator,
+                   const std::function<void(unsigned int,
+                                            const std::vector<double> &)> &use);
+
 
     /**
      * Diagonal of the Jacobian of the simplified residual at @p x by

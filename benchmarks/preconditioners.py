@@ -1,0 +1,183 @@
+#!/usr/bin/env python3
+"""The implicit solver's preconditioners against each other (issue 12), one
+rank:
+
+    python3 benchmarks/preconditioners.py table1 [--cells 64] [--rebuild 1]
+    python3 benchmarks/preconditioners.py block [--cells 100,200,400]
+        [--factors 10,25,50,100,400] [--steps 8]
+    python3 benchmarks/preconditioners.py plate [--factors 25,50,100,400]
+
+table1: Table I of the paper: the rebounding grain
+(prm/rebounding_grain_implicit.prm, theta = 1/2, dt <= 2.5 dt_exp) on a
+64 x 64 grid of the same domain (the grain 17 cells in radius) to
+t = 0.5 us, at most 10 Krylov vectors: no preconditioner, weighted Jacobi
+(the paper's one level), algebraic multigrid, and geometric multigrid with
+2 to 6 levels.
+
+block: mesh and step independence on the settling block
+(benchmarks/settling_block.prm): the block of n x n cells (2 x 2 points per
+cell) for each n of --cells, at dt = k dt_exp for each k of --factors,
+--steps implicit steps each, for every preconditioner; and --steps * 10
+explicit steps (alpha = 0.25) of the same grid for the cost of one explicit
+step.
+
+plate: benchmarks/stiff_plate.prm, the settling block under a plate 1000
+times stiffer, bonded to it, at dt = k dt_exp of the plate, --steps steps.
+
+Printed per run: steps, dt halvings, Newton and GMRES iterations (total and
+per Newton iteration), residual evaluations per step, preconditioner
+builds, seconds of the time loop per step and, for the block, that cost in
+explicit steps of the same grid. Builds with scripts/build.sh into
+$GMPM_BUILD_DIR (default build/).
+"""
+import argparse
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PRECONDITIONERS = ["weighted Jacobi", "algebraic multigrid", "geometric multigrid"]
+
+
+def substitute(text, key, value):
+    text, n = re.subn(r"set %s *= *[^\n#]*" % re.escape(key), "set %s = %s" % (key, value), text)
+    if n == 0:
+        raise KeyError(key)
+    return text
+
+
+def run(gmpm, work, name, text):
+    """Run the scene @p text; its measured totals."""
+    text += "\nsubsection Output\n  set Directory = %s\n  set Output interval = 0\n" \
+            "  set Progress interval = 0\nend\n" % name
+    path = os.path.join(work, name + ".prm")
+    open(path, "w").write(text)
+    result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
+    if result.returncode != 0:
+        return {"failed": (result.stdout + result.stderr).strip().splitlines()[-1]}
+    finished = re.search(r"Finished: (\d+) steps .*max \|E - E0\|/E_s = ([0-9.e+-]+|nan|inf); "
+                         r"([0-9.e+]+) particle-steps/s", result.stdout)
+    totals = re.search(r"Newton iterations (\d+), linear iterations (\d+), .*residual evaluations "
+                       r"(\d+), preconditioner builds (\d+), dt halvings (\d+)", result.stdout)
+    n_points = int(re.search(r"(\d+) material points", result.stdout).group(1))
+    steps, rate = int(finished.group(1)), float(finished.group(3))
+    return {"steps": steps, "seconds": n_points * steps / rate,
+            "max_energy_change": float(finished.group(2)),
+            "newton": int(totals.group(1)), "linear": int(totals.group(2)),
+            "evaluations": int(totals.group(3)), "builds": int(totals.group(4)),
+            "halvings": int(totals.group(5))} if totals else {
+            "steps": steps, "seconds": n_points * steps / rate, "newton": 0, "linear": 0,
+            "evaluations": 0, "builds": 0, "halvings": 0,
+            "max_energy_change": float(finished.group(2))}
+
+
+HEADER = "%-34s %5s %4s %6s %6s %6s %7s %6s %9s" % (
+    "run", "steps", "halv", "Newton", "GMRES", "GM/N", "eval/st", "builds", "ms/step")
+
+
+def print_run(label, r, extra=""):
+    if "failed" in r:
+        print("%-34s failed: %s" % (label, r["failed"]))
+    else:
+        per_newton = r["linear"] / r["newton"] if r["newton"] else 0
+        print("%-34s %5d %4d %6d %6d %6.2f %7.2f %6d %9.2f %s" % (
+            label, r["steps"], r["halvings"], r["newton"], r["linear"], per_newton,
+            r["evaluations"] / r["steps"], r["builds"], 1e3 * r["seconds"] / r["steps"], extra))
+    sys.stdout.flush()
+
+
+def solver(preconditioner, levels=None, krylov=None, rebuild=None):
+    text = "\nsubsection Implicit solver\n  set Preconditioner = %s\n" % preconditioner
+    if rebuild:
+        text += "  set Preconditioner rebuild interval = %d\n" % rebuild
+    if levels:
+        text += "  set Multigrid levels = %d\n" % levels
+    if krylov:
+        text += "  set Maximum linear iterations = %d\n" % krylov
+    return text + "end\n"
+
+
+def table1(gmpm, work, cells, rebuild):
+    base = open(os.path.join(TOP, "prm", "rebounding_grain_implicit.prm")).read()
+    base = substitute(base, "Number of cells", "%d, %d" % (cells, cells))
+    base = substitute(base, "End time", "0.5e-6")
+    print("Table I: rebounding grain, %d x %d grid, t = 0.5 us, <= 10 Krylov vectors, "
+          "preconditioner rebuilt every %d steps" % (cells, cells, rebuild))
+    print(HEADER + "  max|dE|/E0")
+    runs = [("no preconditioner", solver("none", krylov=10)),
+            ("weighted Jacobi (1 level)", solver("weighted Jacobi", krylov=10, rebuild=rebuild)),
+            ("algebraic multigrid", solver("algebraic multigrid", krylov=10, rebuild=rebuild))]
+    runs += [("geometric multigrid, %d levels" % l,
+              solver("geometric multigrid", l, 10, rebuild)) for l in range(2, 7)]
+    for index, (label, extra) in enumerate(runs):
+        r = run(gmpm, work, "table1_%d" % index, base + extra)
+        print_run(label, r, "%10.4f" % r.get("max_energy_change", math.nan))
+
+
+def settling_block(cells, factor, steps, implicit):
+    text = open(os.path.join(TOP, "benchmarks", "settling_block.prm")).read()
+    text = substitute(text, "Number of cells", "%d, %d" % (round(1.2 * cells), round(1.1 * cells)))
+    text = substitute(text, "End time", "10")
+    text = substitute(text, "Maximum time step factor", str(factor))
+    text += "\nsubsection Time integration\n  set Maximum number of steps = %d\n" % steps
+    if implicit:
+        text += "  set Integrator = implicit\n"
+    return text + "end\n"
+
+
+def block(gmpm, work, cells_list, factors, steps):
+    print("settling block, %d implicit steps per run, one rank" % steps)
+    print(HEADER + "  explicit steps")
+    for cells in cells_list:
+        e = run(gmpm, work, "explicit_%d" % cells, settling_block(cells, 1, 10 * steps, False))
+        explicit = e["seconds"] / e["steps"]
+        print_run("%d^2 cells: explicit alpha = 0.25" % cells, e)
+        for k in factors:
+            for p in PRECONDITIONERS:
+                name = "block_%d_%g_%s" % (cells, k, p.replace(" ", "_"))
+                r = run(gmpm, work, name, settling_block(cells, k, steps, True) + solver(p))
+                print_run("%d^2, %g dt_exp, %s" % (cells, k, p), r,
+                          "%8.2f" % (r["seconds"] / r["steps"] / explicit) if "seconds" in r else "")
+
+
+def plate(gmpm, work, factors, steps):
+    base = open(os.path.join(TOP, "benchmarks", "stiff_plate.prm")).read()
+    print("settling block under a plate 1000 x stiffer, %d steps per run" % steps)
+    print(HEADER)
+    for k in factors:
+        for p in PRECONDITIONERS:
+            text = substitute(base, "Maximum time step factor", str(k))
+            text += "\nsubsection Time integration\n  set Maximum number of steps = %d\nend\n" % steps
+            r = run(gmpm, work, "plate_%g_%s" % (k, p.replace(" ", "_")), text + solver(p))
+            print_run("%g dt_exp (plate), %s" % (k, p), r)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("which", choices=["table1", "block", "plate"])
+    parser.add_argument("--cells", default=None)
+    parser.add_argument("--factors", default=None)
+    parser.add_argument("--steps", type=int, default=8)
+    parser.add_argument("--rebuild", type=int, default=1,
+                        help="table1: Preconditioner rebuild interval")
+    args = parser.parse_args()
+    subprocess.run(["bash", os.path.join(TOP, "scripts", "build.sh")], check=True,
+                   stdout=subprocess.DEVNULL)
+    gmpm = os.path.join(os.environ.get("GMPM_BUILD_DIR", os.path.join(TOP, "build")), "gmpm")
+    with tempfile.TemporaryDirectory() as work:
+        if args.which == "table1":
+            table1(gmpm, work, int(args.cells or 64), args.rebuild)
+        elif args.which == "block":
+            block(gmpm, work, [int(c) for c in (args.cells or "100,200,400").split(",")],
+                  [float(k) for k in (args.factors or "10,25,50,100,400").split(",")],
+                  args.steps)
+        else:
+            plate(gmpm, work, [float(k) for k in (args.factors or "25,50,100,400").split(",")],
+                  args.steps)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,168 @@
+// The geometric multigrid preconditioner in 3D and across periodic sides,
+// against weighted Jacobi on the same steps:
+//
+// - 3D: an elastic block (E = 10 MPa) on a sticking floor under gravity,
+//   12 x 12 x 11 cells, 6 steps of 25 dt_exp (trilinear prolongation,
+//   27 x 3 probing colours; measured 3.0 GMRES iterations per Newton
+//   iteration against 9.9);
+// - 2D periodic: two blocks moving towards each other across a periodic
+//   side, frictional contact and a frictional floor, 20 steps of
+//   10 dt_exp (the coarse lattice wraps around too; contact between the
+//   grains is not in the preconditioned operator (114), so GMRES needs
+//   more iterations than for one grain: measured 8.0 against 10, the cap,
+//   for weighted Jacobi).
+//
+// Every step converges with no halving of dt, and the geometric multigrid
+// needs fewer GMRES iterations per Newton iteration than weighted Jacobi.
+
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include "scenes.h"
+#include "statistics_table.h"
+#include "tests.h"
+
+const std::string material = R"(
+subsection Materials
+  subsection Material 1
+    set Name              = block
+    set Density           = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus   = 10e6
+    set Poisson's ratio   = 0.3
+  end
+end
+)";
+
+const std::string block_3d = R"(
+set Dimension = 3
+subsection Geometry
+  set Upper corner    = 1.2, 1.2, 1.1
+  set Number of cells = 12, 12, 11
+end
+subsection Grains
+  set Points per cell  = 2
+  subsection Grain 1
+    set Shape        = box
+    set Lower corner = 0.1, 0.1, 0
+    set Upper corner = 1.1, 1.1, 1
+    set Material     = block
+  end
+end
+subsection Time integration
+  set Maximum number of steps = 6
+  set Gravity = 0, 0, -10
+end
+subsection Implicit solver
+  set Maximum time step factor = 25
+end
+subsection Boundary
+  set Bottom = wall
+  set Wall friction coefficient = 10
+end
+)";
+
+const std::string periodic_2d = R"(
+set Dimension = 2
+subsection Geometry
+  set Upper corner    = 1.0, 1.1
+  set Number of cells = 32, 35
+end
+subsection Grains
+  set Number of grains = 2
+  set Points per cell  = 2
+  subsection Grain 1
+    set Shape        = box
+    set Lower corner = 0, 0
+    set Upper corner = 0.5, 0.5
+    set Material     = block
+    set Velocity     = 0.5, 0
+  end
+  subsection Grain 2
+    set Shape        = box
+    set Lower corner = 0.5, 0
+    set Upper corner = 1, 0.3
+    set Material     = block
+    set Velocity     = -0.5, 0
+  end
+end
+subsection Time integration
+  set Maximum number of steps = 20
+  set Gravity = 0, -10
+end
+subsection Implicit solver
+  set Maximum time step factor = 10
+end
+subsection Contact
+  set Friction coefficient = 0.3
+end
+subsection Boundary
+  set Bottom = wall
+  set Left   = periodic
+  set Right  = periodic
+  set Wall friction coefficient = 0.5
+end
+)";
+
+
+template <int dim>
+double
+krylov_per_newton(const std::string &scene,
+                  const std::string &preconditioner,
+                  const std::string &name,
+                  bool              &converged)
+{
+  write_file(name + ".prm",
+             scene + material + R"(
+subsection Time integration
+  set Integrator        = implicit
+  set End time          = 10
+end
+subsection Implicit solver
+  set Characteristic velocity   = 0.5
+  set Maximum linear iterations = 10
+  set Preconditioner            = )" +
+               preconditioner + "\nend\n" + output_section(name));
+  gmpm::parameters::RunParameters<dim> prm;
+  prm.read(name + ".prm");
+  gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
+  simulator.initialize();
+  while (simulator.advance())
+    ;
+  const gmpm::RunSummary summary = simulator.finish();
+  const StatisticsTable  statistics(name + "/statistics");
+  converged = all_steps_converged(statistics, 1e-6) && summary.halvings == 0;
+  return double(summary.linear_iterations) / summary.newton_iterations;
+}
+
+
+template <int dim>
+void
+compare(const std::string &label, const std::string &scene)
+{
+  bool         jacobi_converged, multigrid_converged;
+  const double jacobi    = krylov_per_newton<dim>(scene,
+                                               "weighted Jacobi",
+                                               "implicit_multigrid_02_wj",
+                                               jacobi_converged);
+  const double multigrid = krylov_per_newton<dim>(scene,
+                                                  "geometric multigrid",
+                                                  "implicit_multigrid_02_gmg",
+                                                  multigrid_converged);
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::cerr << label << ": GMRES/Newton weighted Jacobi " << jacobi
+              << ", geometric multigrid " << multigrid << std::endl;
+  deallog << label << ": every multigrid step converged, no halving: "
+          << check(multigrid_converged) << std::endl;
+  deallog << label << ": fewer GMRES iterations per Newton iteration: "
+          << check(multigrid < jacobi) << std::endl;
+}
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit log(argc, argv);
+  compare<3>("3D block", block_3d);
+  compare<2>("2D periodic contact", periodic_2d);
+}

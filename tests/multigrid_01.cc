@@ -1,0 +1,300 @@
+// The probed Jacobian of the simplified residual and the geometric
+// multigrid built on it, on an elastic block resting on a sticking wall
+// under gravity, at 25 dt_exp:
+//
+// - the assembled Jacobian times a random vector equals the matrix-free
+//   finite difference (F~(x + eps r) - F~(x)) / eps of Eq. (113) to the
+//   finite-difference truncation (measured 1e-7, bound 1e-5);
+// - the prolongation reproduces a bilinear field exactly (round-off), and
+//   P^T A P is symmetric where A is (A replaced by (A + A^T) / 2);
+// - the V-cycle as a stand-alone solver, x += V (b - A x), reduces the
+//   residual by a factor below 0.2 per cycle (measured 0.17), and the
+//   factor does not grow from 32^2 to 128^2 cells.
+
+#include <gmpm/contact/prescribed_motion.h>
+#include <gmpm/contact/walls.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/fields/grid_nodes.h>
+#include <gmpm/grid/background_grid.h>
+#include <gmpm/integrators/theta_residual.h>
+#include <gmpm/materials/material_model.h>
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/material_points.h>
+#include <gmpm/solvers/multigrid.h>
+#include <gmpm/solvers/probed_jacobian.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <EpetraExt_MatrixMatrix.h>
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Map.h>
+#include <Epetra_Operator.h>
+#include <Epetra_Vector.h>
+
+#include "tests.h"
+
+using gmpm::solvers::NonlinearSystem;
+constexpr int dim = 2;
+
+/** The block on an n x n grid, its residual at the predictor x. */
+struct Block
+{
+  explicit Block(const unsigned int n)
+  {
+    const std::string name = "multigrid_01_" + std::to_string(n) + ".prm";
+    write_file(name,
+               R"(
+subsection Geometry
+  set Upper corner = 1, 1
+  set Number of cells = )" +
+                 std::to_string(n) + ", " + std::to_string(n) + R"(
+end
+subsection Materials
+  subsection Material 1
+    set Name = block
+    set Density = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.3
+  end
+end
+subsection Grains
+  set Number of grains = 1
+  set Points per cell = 2
+  subsection Grain 1
+    set Shape = box
+    set Lower corner = 0.125, 0
+    set Upper corner = 0.875, 0.75
+    set Material = block
+  end
+end
+subsection Time integration
+  set Gravity = 0, -10
+end
+subsection Boundary
+  set Bottom = wall
+  set Wall friction coefficient = 10
+end
+)");
+    prm.read(name);
+    grid = std::make_unique<gmpm::BackgroundGrid<dim>>(
+      prm.geometry, MPI_COMM_WORLD, prm.boundary.periodic_directions());
+    grid_nodes = std::make_unique<gmpm::GridNodes<dim>>(*grid);
+    materials  = gmpm::create_material_models<dim>(prm.materials);
+    points     = std::make_unique<gmpm::MaterialPoints<dim>>(
+      *grid, gmpm::n_state_variables(materials));
+    points->seed(prm.grains, prm.materials, prm.grain_material);
+    grains.push_back(std::make_unique<gmpm::GrainField<dim>>(*grid,
+                                                             *grid_nodes,
+                                                             prm.boundary));
+    transfer = std::make_unique<gmpm::ParticleGridTransfer<dim>>(
+      *grid, *grid_nodes, *points, materials, prm.grain_material);
+    prescribed = std::make_unique<gmpm::PrescribedMotion<dim>>(prm.grains);
+    walls      = std::make_unique<gmpm::Walls<dim>>(prm.boundary);
+    transfer->locate(grains);
+    transfer->particles_to_grid(
+      grains, gmpm::ParticleGridTransfer<dim>::ContactFields::none);
+    const double dt =
+      25 * 0.25 * grid->cell_size()[0] / materials[0]->wave_speed();
+    residual =
+      std::make_unique<gmpm::ThetaResidual<dim>>(*transfer,
+                                                 nullptr,
+                                                 *walls,
+                                                 *prescribed,
+                                                 gmpm::BodyForce<dim>(prm.time),
+                                                 *grid,
+                                                 grains,
+                                                 dt,
+                                                 0.5);
+    x = residual->initial_guess();
+    F0.resize(x.size());
+    residual->residual(x.data(), F0.data(), NonlinearSystem::Residual::newton);
+    residual->residual(x.data(),
+                       F0.data(),
+                       NonlinearSystem::Residual::simplified);
+    jacobian = std::make_unique<gmpm::solvers::ProbedJacobian>(
+      *residual,
+      x,
+      F0,
+      prm.implicit_solver.perturbation,
+      prm.implicit_solver.characteristic_velocity,
+      MPI_COMM_WORLD);
+  }
+
+  gmpm::parameters::RunParameters<dim>                   prm;
+  std::unique_ptr<gmpm::BackgroundGrid<dim>>             grid;
+  std::unique_ptr<gmpm::GridNodes<dim>>                  grid_nodes;
+  std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
+  std::unique_ptr<gmpm::MaterialPoints<dim>>             points;
+  std::vector<std::unique_ptr<gmpm::GrainField<dim>>>    grains;
+  std::unique_ptr<gmpm::ParticleGridTransfer<dim>>       transfer;
+  std::unique_ptr<gmpm::PrescribedMotion<dim>>           prescribed;
+  std::unique_ptr<gmpm::Walls<dim>>                      walls;
+  std::unique_ptr<gmpm::ThetaResidual<dim>>              residual;
+  std::vector<double>                                    x, F0;
+  std::unique_ptr<gmpm::solvers::ProbedJacobian>         jacobian;
+};
+
+
+/**
+ * A vector with entries in [-1, 1] that depend on the global index only
+ * (the local unknowns of a rank follow those of the ranks before it).
+ */
+std::vector<double>
+pseudo_random(const Block &block, const unsigned int seed)
+{
+  const int           first = block.jacobian->matrix().RowMap().MinMyGID();
+  std::vector<double> r(block.x.size());
+  for (unsigned int i = 0; i < r.size(); ++i)
+    r[i] = std::sin(1.7 * (i + first) + seed) * std::cos(0.3 * (i + first));
+  return r;
+}
+
+
+double
+norm(const std::vector<double> &v)
+{
+  double s = 0;
+  for (const double a : v)
+    s += a * a;
+  return std::sqrt(Utilities::MPI::sum(s, MPI_COMM_WORLD));
+}
+
+
+double
+max_abs(const Epetra_CrsMatrix &A)
+{
+  double m = 0;
+  for (int i = 0; i < A.NumMyRows(); ++i)
+    {
+      int     n;
+      double *values;
+      int    *columns;
+      A.ExtractMyRowView(i, n, values, columns);
+      for (int k = 0; k < n; ++k)
+        m = std::max(m, std::abs(values[k]));
+    }
+  return Utilities::MPI::max(m, MPI_COMM_WORLD);
+}
+
+
+/** Residual reduction per cycle of x += V (b - A x), 10 cycles. */
+double
+convergence_factor(Block &block)
+{
+  const auto V =
+    gmpm::solvers::geometric_multigrid(*block.jacobian, *block.residual, 10);
+  const Epetra_CrsMatrix &A = block.jacobian->matrix();
+  const unsigned int      n = block.x.size();
+  std::vector<double> b = pseudo_random(block, 3), x(n, 0.), r = b, Ax, y(n);
+  const double        r0 = norm(r);
+  for (unsigned int k = 0; k < 10; ++k)
+    {
+      Epetra_Vector R(View, A.RowMap(), r.data());
+      Epetra_Vector Y(View, A.RowMap(), y.data());
+      V->ApplyInverse(R, Y);
+      for (unsigned int i = 0; i < n; ++i)
+        x[i] += y[i];
+      block.jacobian->vmult(x, Ax);
+      for (unsigned int i = 0; i < n; ++i)
+        r[i] = b[i] - Ax[i];
+    }
+  return std::pow(norm(r) / r0, 0.1);
+}
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit         log(argc, argv);
+  Block              block(16);
+  const unsigned int n = block.x.size();
+  deallog << "unknowns: " << Utilities::MPI::sum(n, MPI_COMM_WORLD)
+          << ", stored entries: " << block.jacobian->n_nonzeros() << std::endl;
+
+  // Assembled against matrix-free, Eq. (113).
+  const std::vector<double> r   = pseudo_random(block, 1);
+  const double              eps = gmpm::solvers::finite_difference_step(
+    block.x,
+    r,
+    block.prm.implicit_solver.perturbation,
+    block.prm.implicit_solver.characteristic_velocity,
+    MPI_COMM_WORLD);
+  std::vector<double> shifted(n), F(n), Jr, difference(n);
+  for (unsigned int i = 0; i < n; ++i)
+    shifted[i] = block.x[i] + eps * r[i];
+  block.residual->residual(shifted.data(),
+                           F.data(),
+                           NonlinearSystem::Residual::simplified);
+  block.jacobian->vmult(r, Jr);
+  std::vector<double> matrix_free(n);
+  for (unsigned int i = 0; i < n; ++i)
+    {
+      matrix_free[i] = (F[i] - block.F0[i]) / eps;
+      difference[i]  = Jr[i] - matrix_free[i];
+    }
+  const double relative = norm(difference) / norm(matrix_free);
+  deallog << "||J r - (F~(x + eps r) - F~(x)) / eps|| / ||J r|| < 1e-5: "
+          << check(relative < 1e-5) << " (" << std::setprecision(2) << relative
+          << ")" << std::setprecision(6) << std::endl;
+
+  // Prolongation of a bilinear field, in fine lattice coordinates.
+  std::vector<NonlinearSystem::Location> fine(n);
+  for (unsigned int i = 0; i < n; ++i)
+    fine[i] = block.residual->location(i);
+  const gmpm::solvers::Prolongation P =
+    gmpm::solvers::prolongation(fine,
+                                block.residual->lattice(),
+                                block.jacobian->matrix().RowMap());
+  const auto bilinear = [](const NonlinearSystem::Location &l,
+                           const double                     scale) {
+    const double x = scale * l.node[0], y = scale * l.node[1];
+    return (1. + l.component) * (0.3 + 0.7 * x - 1.3 * y + 0.1 * x * y);
+  };
+  std::vector<double> coarse_field(P.coarse.size()), fine_field(n);
+  for (unsigned int k = 0; k < P.coarse.size(); ++k)
+    coarse_field[k] = bilinear(P.coarse[k], 2.);
+  Epetra_Vector coarse_vector(View, P.matrix->DomainMap(), coarse_field.data());
+  Epetra_Vector fine_vector(View, P.matrix->RangeMap(), fine_field.data());
+  P.matrix->Multiply(false, coarse_vector, fine_vector);
+  double error = 0;
+  for (unsigned int i = 0; i < n; ++i)
+    error = std::max(error, std::abs(fine_field[i] - bilinear(fine[i], 1.)));
+  error = Utilities::MPI::max(error, MPI_COMM_WORLD);
+  deallog << "coarse unknowns: "
+          << Utilities::MPI::sum<unsigned int>(P.coarse.size(), MPI_COMM_WORLD)
+          << std::endl;
+  deallog << "P reproduces a bilinear field: " << check(error < 1e-12)
+          << std::endl;
+
+  // P^T A P of a symmetric A.
+  const Epetra_CrsMatrix &A         = block.jacobian->matrix();
+  Epetra_CrsMatrix       *symmetric = nullptr;
+  EpetraExt::MatrixMatrix::Add(A, false, 0.5, A, true, 0.5, symmetric);
+  symmetric->FillComplete();
+  Epetra_CrsMatrix AP(Copy, A.RowMap(), 0),
+    coarse(Copy, P.matrix->DomainMap(), 0);
+  EpetraExt::MatrixMatrix::Multiply(*symmetric, false, *P.matrix, false, AP);
+  EpetraExt::MatrixMatrix::Multiply(*P.matrix, true, AP, false, coarse);
+  Epetra_CrsMatrix *skew = nullptr;
+  EpetraExt::MatrixMatrix::Add(coarse, false, 1., coarse, true, -1., skew);
+  skew->FillComplete();
+  deallog << "P^T A P symmetric: "
+          << check(max_abs(*skew) < 1e-14 * max_abs(coarse)) << std::endl;
+  delete symmetric;
+  delete skew;
+
+  // Stand-alone V-cycle (16^2 has too few unknowns for a coarse level).
+  double first = 0;
+  for (const unsigned int cells : {32u, 64u, 128u})
+    {
+      Block        b(cells);
+      const double factor = convergence_factor(b);
+      if (cells == 32)
+        first = factor;
+      deallog << cells
+              << "^2 cells: V-cycle factor < 0.2: " << check(factor < 0.2)
+              << ", not above 1.1 x that of 32^2: "
+              << check(factor <= 1.1 * first) << " (" << std::setprecision(2)
+              << factor << ")" << std::setprecision(6) << std::endl;
+    }
+}
