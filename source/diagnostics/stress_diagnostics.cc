@@ -1,4 +1,5 @@
 #include <gmpm/diagnostics/stress_diagnostics.h>
+#include <gmpm/io/collective_check.h>
 
 #include <cmath>
 #include <filesystem>
@@ -146,30 +147,35 @@ namespace gmpm
                          const std::string &description,
                          const MPI_Comm     communicator) const
   {
-    if (Utilities::MPI::this_mpi_process(communicator) != 0)
-      return;
-    const std::string partial = filename + ".partial";
-    {
-      std::ofstream out(partial);
-      AssertThrow(out, ExcMessage("Cannot write the file " + partial + "."));
-      out << std::setprecision(8);
-      out << "# Volume-weighted histogram of the in-plane principal stress "
-             "difference sigma_1 - sigma_2 (Fig. 15)\n"
-          << "# " << description << '\n'
-          << "# frames " << frames << ", grain area (volume) summed "
-          << total_area << '\n'
-          << "# mean " << mean() << " Pa, maximum " << max_difference
-          << " Pa, fraction above " << threshold << " Pa "
-          << fraction_above_threshold() << '\n'
-          << "# lower_Pa upper_Pa area_fraction\n";
-      const double scale = total_area > 0 ? 1. / total_area : 0.;
-      for (unsigned int b = 0; b < area.size(); ++b)
-        out << b * bin_width << ' ' << (b + 1) * bin_width << ' '
-            << area[b] * scale << '\n';
-      out << area.size() * bin_width << " inf " << overflow_area * scale
-          << '\n';
-    }
-    std::filesystem::rename(partial, filename);
+    std::string failure;
+    if (Utilities::MPI::this_mpi_process(communicator) == 0)
+      {
+        const std::string partial = filename + ".partial";
+        {
+          std::ofstream out(partial);
+          out << std::setprecision(8);
+          out << "# Volume-weighted histogram of the in-plane principal stress "
+                 "difference sigma_1 - sigma_2 (Fig. 15)\n"
+              << "# " << description << '\n'
+              << "# frames " << frames << ", grain area (volume) summed "
+              << total_area << '\n'
+              << "# mean " << mean() << " Pa, maximum " << max_difference
+              << " Pa, fraction above " << threshold << " Pa "
+              << fraction_above_threshold() << '\n'
+              << "# lower_Pa upper_Pa area_fraction\n";
+          const double scale = total_area > 0 ? 1. / total_area : 0.;
+          for (unsigned int b = 0; b < area.size(); ++b)
+            out << b * bin_width << ' ' << (b + 1) * bin_width << ' '
+                << area[b] * scale << '\n';
+          out << area.size() * bin_width << " inf " << overflow_area * scale
+              << '\n';
+          out.flush();
+          failure = write_failure(out, partial);
+        }
+        if (failure.empty())
+          std::filesystem::rename(partial, filename);
+      }
+    collective_check(failure, communicator);
   }
 
 

@@ -1,3 +1,4 @@
+#include <gmpm/io/collective_check.h>
 #include <gmpm/io/statistics_file.h>
 
 #include <deal.II/base/exceptions.h>
@@ -14,16 +15,23 @@ namespace gmpm
                                  const unsigned int precision,
                                  const MPI_Comm     communicator,
                                  const std::string &title)
-    : n_columns(columns.entries().size())
+    : filename(filename)
+    , n_columns(columns.entries().size())
     , precision(precision)
+    , communicator(communicator)
     , is_root(Utilities::MPI::this_mpi_process(communicator) == 0)
   {
-    if (!is_root)
-      return;
+    if (is_root)
+      write_header(columns, title);
+    collective_check(is_root ? write_failure(out, filename) : "", communicator);
+  }
+
+
+  void
+  StatisticsFile::write_header(const Statistics  &columns,
+                               const std::string &title)
+  {
     out.open(filename);
-    AssertThrow(out.good(),
-                ExcMessage("Cannot write the statistics file <" + filename +
-                           ">."));
     out << "# " << title << "; columns:\n";
     const std::vector<Statistics::Entry> &entries = columns.entries();
     for (unsigned int c = 0; c < entries.size(); ++c)
@@ -51,11 +59,13 @@ namespace gmpm
       AssertThrow(entry.is_set,
                   ExcMessage("The statistics entry '" + entry.name +
                              "' has no value in this row."));
-    if (!is_root)
-      return;
-    out << std::setprecision(precision);
-    for (unsigned int c = 0; c < values.size(); ++c)
-      out << (c ? " " : "") << values[c].value;
-    out << '\n' << std::flush;
+    if (is_root)
+      {
+        out << std::setprecision(precision);
+        for (unsigned int c = 0; c < values.size(); ++c)
+          out << (c ? " " : "") << values[c].value;
+        out << '\n' << std::flush;
+      }
+    collective_check(is_root ? write_failure(out, filename) : "", communicator);
   }
 } // namespace gmpm

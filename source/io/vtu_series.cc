@@ -1,3 +1,4 @@
+#include <gmpm/io/collective_check.h>
 #include <gmpm/io/vtu_series.h>
 
 #include <deal.II/base/mpi.h>
@@ -27,15 +28,13 @@ namespace gmpm
     const std::string  stem =
       name + "-" + Utilities::int_to_string(frames.size(), 5);
 
-    std::string record;
+    std::string record, failure;
     if (n_ranks == 1)
       {
         record = stem + ".vtu";
         std::ofstream out(directory + "/" + record);
         data.write_vtu(out);
-        AssertThrow(out.good(),
-                    ExcMessage("Cannot write <" + directory + "/" + record +
-                               ">."));
+        failure = write_failure(out, directory + "/" + record);
       }
     else
       {
@@ -43,11 +42,9 @@ namespace gmpm
           stem + "." + Utilities::int_to_string(rank, 4) + ".vtu";
         std::ofstream out(directory + "/" + piece);
         data.write_vtu(out);
-        AssertThrow(out.good(),
-                    ExcMessage("Cannot write <" + directory + "/" + piece +
-                               ">."));
-        record = stem + ".pvtu";
-        if (rank == 0)
+        failure = write_failure(out, directory + "/" + piece);
+        record  = stem + ".pvtu";
+        if (rank == 0 && failure.empty())
           {
             std::vector<std::string> pieces;
             for (unsigned int r = 0; r < n_ranks; ++r)
@@ -55,8 +52,10 @@ namespace gmpm
                                ".vtu");
             std::ofstream pvtu(directory + "/" + record);
             data.write_pvtu_record(pvtu, pieces);
+            failure = write_failure(pvtu, directory + "/" + record);
           }
       }
+    collective_check(failure, communicator);
 
     frames.emplace_back(time, record);
     if (rank == 0)
@@ -65,10 +64,13 @@ namespace gmpm
         {
           std::ofstream out(pvd + ".tmp");
           DataOutBase::write_pvd_record(out, frames);
-          AssertThrow(out.good(), ExcMessage("Cannot write <" + pvd + ">."));
+          out.flush();
+          failure = write_failure(out, pvd + ".tmp");
         }
-        std::rename((pvd + ".tmp").c_str(), pvd.c_str());
+        if (failure.empty())
+          std::rename((pvd + ".tmp").c_str(), pvd.c_str());
       }
+    collective_check(failure, communicator);
   }
 
 

@@ -1,6 +1,7 @@
 #include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/integrators/explicit_leapfrog.h>
 #include <gmpm/integrators/implicit_theta.h>
+#include <gmpm/io/collective_check.h>
 #include <gmpm/io/grid_frame.h>
 #include <gmpm/io/particle_frame.h>
 #include <gmpm/parameters/pattern_tools.h>
@@ -251,9 +252,18 @@ namespace gmpm
   Simulator<dim>::initialize()
   {
     const std::string &dir = prm.output.directory;
+    std::string        failure;
     if (Utilities::MPI::this_mpi_process(communicator) == 0)
-      std::filesystem::create_directories(dir);
-    MPI_Barrier(communicator);
+      try
+        {
+          std::filesystem::create_directories(dir);
+        }
+      catch (const std::filesystem::filesystem_error &e)
+        {
+          failure = "Cannot create the output directory <" + dir +
+                    "> ('Output/Directory'): " + e.code().message() + ".";
+        }
+    collective_check(failure, communicator);
 
     statistics_file =
       std::make_unique<StatisticsFile>(dir + "/" + prm.output.statistics_file,
@@ -395,8 +405,11 @@ namespace gmpm
       {
         TimerOutput::Scope t(timer, "output");
         write_frames(time);
-        while (next_output <= time + time_eps)
-          next_output += prm.output.output_interval;
+        // The first multiple of the interval after t (a loop adding the
+        // interval would not end for an interval far below dt).
+        next_output =
+          prm.output.output_interval *
+          (std::floor((time + time_eps) / prm.output.output_interval) + 1);
       }
 
     const auto now = std::chrono::steady_clock::now();
