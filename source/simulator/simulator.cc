@@ -229,6 +229,25 @@ namespace gmpm
     energy_scale = initial_energy > 0 ? initial_energy : max_energy;
     fill_statistics(dt, energy, report);
     statistics_file->write_row(statistics);
+    // The row stays on disk for a look at what diverged; the run stops.
+    const char *const        axes[]    = {"x", "y", "z"};
+    std::vector<std::string> conserved = {"particle_kinetic_energy",
+                                          "grid_kinetic_energy",
+                                          "strain_energy",
+                                          "total_energy"};
+    for (unsigned int d = 0; d < dim; ++d)
+      conserved.push_back(std::string("momentum_") + axes[d]);
+    for (const std::string &name : conserved)
+      if (!std::isfinite(statistics[name]))
+        {
+          std::ostringstream message;
+          message << "Step " << step << ", t = " << time << " s: " << name
+                  << " is " << statistics[name]
+                  << ". The run is unstable or an input is out of range (a "
+                     "density, elastic modulus, velocity or function "
+                     "value); the statistics so far are kept.";
+          AssertThrow(false, ExcMessage(message.str()));
+        }
     if (grain_statistics)
       grain_statistics->write(step,
                               time,
