@@ -2,11 +2,29 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cmath>
+#include <sstream>
+
 namespace gmpm
 {
+  std::string
+  non_finite_velocity(const std::string &parameter,
+                      const unsigned int component,
+                      const double       t,
+                      const double       value)
+  {
+    std::ostringstream message;
+    message << "'" << parameter << "' gives velocity component "
+            << component + 1 << " = " << value << " at t = " << t
+            << " s: a velocity must be finite at every time of the run.";
+    return message.str();
+  }
+
+
   template <int dim>
   PrescribedMotion<dim>::PrescribedMotion(const parameters::Grains<dim> &grains)
     : functions(grains.grains.size())
+    , parameter_names(grains.grains.size())
     , velocities(grains.grains.size())
   {
     for (unsigned int g = 0; g < grains.grains.size(); ++g)
@@ -16,6 +34,8 @@ namespace gmpm
           functions[g]->initialize("t",
                                    grains.grains[g].prescribed_velocity,
                                    {});
+          parameter_names[g] =
+            "Grains/Grain " + std::to_string(g + 1) + "/Prescribed velocity";
         }
     set_time(0);
   }
@@ -47,6 +67,9 @@ namespace gmpm
         {
           functions[g] = std::make_unique<FunctionParser<1>>(dim);
           functions[g]->initialize("t", boundary.wall_velocity[side_of[g]], {});
+          parameter_names[g] =
+            "Boundary/" + parameters::Boundary<dim>::side_name(side_of[g]) +
+            " wall velocity";
           ++n_attached;
         }
     set_time(time);
@@ -70,7 +93,12 @@ namespace gmpm
     for (unsigned int g = 0; g < functions.size(); ++g)
       if (functions[g])
         for (unsigned int d = 0; d < dim; ++d)
-          velocities[g][d] = functions[g]->value(Point<1>(t), d);
+          {
+            velocities[g][d] = functions[g]->value(Point<1>(t), d);
+            AssertThrow(std::isfinite(velocities[g][d]),
+                        ExcMessage(non_finite_velocity(
+                          parameter_names[g], d, t, velocities[g][d])));
+          }
   }
 
 

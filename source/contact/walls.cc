@@ -1,6 +1,8 @@
+#include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace gmpm
 {
@@ -25,7 +27,18 @@ namespace gmpm
   {
     for (unsigned int side = 0; side < 2 * dim; ++side)
       for (unsigned int d = 0; d < dim; ++d)
-        velocity[side][d] = velocity_functions[side]->value(Point<1>(time), d);
+        {
+          velocity[side][d] =
+            velocity_functions[side]->value(Point<1>(time), d);
+          AssertThrow(std::isfinite(velocity[side][d]),
+                      ExcMessage(non_finite_velocity(
+                        "Boundary/" +
+                          parameters::Boundary<dim>::side_name(side) +
+                          " wall velocity",
+                        d,
+                        time,
+                        velocity[side][d])));
+        }
   }
 
 

@@ -9,10 +9,22 @@
 #include <deal.II/base/tensor.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace gmpm
 {
+  /**
+   * The message for a velocity function (parameter @p parameter) whose
+   * component @p component is the non-finite @p value at time @p t.
+   */
+  std::string
+  non_finite_velocity(const std::string &parameter,
+                      const unsigned int component,
+                      const double       t,
+                      const double       value);
+
+
   /**
    * Grains that are rigid bodies with a prescribed velocity v(t): pistons
    * (Grains/Grain N/Prescribed velocity) and grains attached to a wall,
@@ -60,7 +72,9 @@ namespace gmpm
     /** Time of the last set_time(). */
     double                                          time = 0;
     std::vector<std::unique_ptr<FunctionParser<1>>> functions;
-    std::vector<Tensor<1, dim>>                     velocities;
+    /** The parameter each function comes from, for messages. */
+    std::vector<std::string>    parameter_names;
+    std::vector<Tensor<1, dim>> velocities;
   };
 } // namespace gmpm
 
