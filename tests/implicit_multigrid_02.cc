@@ -22,18 +22,6 @@
 #include "statistics_table.h"
 #include "tests.h"
 
-const std::string material = R"(
-subsection Materials
-  subsection Material 1
-    set Name              = block
-    set Density           = 1000
-    set Elastic constants = Young and Poisson
-    set Young's modulus   = 10e6
-    set Poisson's ratio   = 0.3
-  end
-end
-)";
-
 const std::string block_3d = R"(
 set Dimension = 3
 subsection Geometry
@@ -113,7 +101,7 @@ krylov_per_newton(const std::string &scene,
                   bool              &converged)
 {
   write_file(name + ".prm",
-             scene + material + R"(
+             scene + elastic_material("block", "10e6") + R"(
 subsection Time integration
   set Integrator        = implicit
   set End time          = 10

@@ -30,6 +30,7 @@
 #include <Epetra_Operator.h>
 #include <Epetra_Vector.h>
 
+#include "scenes.h"
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
@@ -48,15 +49,8 @@ subsection Geometry
   set Number of cells = )" +
                  std::to_string(n) + ", " + std::to_string(n) + R"(
 end
-subsection Materials
-  subsection Material 1
-    set Name = block
-    set Density = 1000
-    set Elastic constants = Young and Poisson
-    set Young's modulus = 10e6
-    set Poisson's ratio = 0.3
-  end
-end
+)" + elastic_material("block", "10e6") +
+                 R"(
 subsection Grains
   set Number of grains = 1
   set Points per cell = 2
