@@ -15,6 +15,15 @@ endif()
 
 project(gmpm CXX)
 
+# A memory-checked build: cmake -DGMPM_SANITIZE=ON (AddressSanitizer and
+# UndefinedBehaviorSanitizer on gmpm's code, the executable and the tests).
+option(GMPM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(GMPM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 foreach(_feature MPI P4EST TRILINOS HDF5)
   if(NOT DEAL_II_WITH_${_feature})
     message(FATAL_ERROR "gmpm needs deal.II configured with ${_feature}.")
