@@ -4,7 +4,7 @@
 # Only installs packages that are missing.
 set -euo pipefail
 
-packages=(libdeal.ii-dev numdiff cmake g++ make ccache)
+packages=(libdeal.ii-dev numdiff cmake g++ make ccache python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

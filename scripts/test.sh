@@ -1,12 +1,33 @@
 #!/usr/bin/env bash
-# Build gmpm and run the whole test suite with ctest (2 jobs).
+# Build gmpm and run the whole test suite with ctest (2 jobs), then the fast
+# tests again in a Debug build, whose deal.II index checks catch
+# out-of-bounds accesses that Release hides (GMPM_DEBUG_TESTS=0 skips it).
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 "$top/scripts/build.sh"
 build="${GMPM_BUILD_DIR:-$top/build}"
+jobs="${GMPM_JOBS:-2}"
 # Open MPI refuses root without these (CI runs as root).
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
-cmake --build "$build" --target test_executables -- -j"${GMPM_JOBS:-2}"
-cd "$build"
-ctest -j"${GMPM_JOBS:-2}" --output-on-failure "$@"
+cmake --build "$build" --target test_executables -- -j"$jobs"
+(cd "$build" && ctest -j"$jobs" --output-on-failure "$@")
+
+[ "${GMPM_DEBUG_TESTS:-1}" = 0 ] && exit 0
+# Tests that take under a minute in Debug and cover every module.
+debug_tests=(shape_functions_01 transfer_01 footprint_01 theta_residual_01
+  multigrid_01 periodic_01 output_errors_01 nonfinite_01 bad_input_02
+  stress_diagnostics_01 explicit_ledger_01 free_flight_01 contact_01
+  implicit_options_01 implicit_momentum_01 wall_rebound_01 bonded_bar_01
+  shear_cell_01 plasticity_01)
+debug="${GMPM_DEBUG_BUILD_DIR:-$top/build-debug}"
+mkdir -p "$debug"
+cmake -S "$top" -B "$debug" -DCMAKE_BUILD_TYPE=Debug > "$debug/cmake.log" \
+  || { cat "$debug/cmake.log"; exit 1; }
+targets=(gmpm)
+for t in "${debug_tests[@]}"; do
+  [ -f "$top/tests/$t.cc" ] && targets+=("tests.$t.debug")
+done
+cmake --build "$debug" --target "${targets[@]}" -- -j"$jobs"
+pattern="^tests/($(IFS='|'; echo "${debug_tests[*]}"))\\.(mpirun=2\\.)?debug\$"
+(cd "$debug" && ctest -j"$jobs" --output-on-failure -R "$pattern")

@@ -32,3 +32,13 @@ foreach(_input ${_test_inputs})
     endif()
   endforeach()
 endforeach()
+
+# The bad-input corpus (issue 14): mutants of every scene in prm/ must be
+# refused with a message or run; none may crash, hang, exit without a
+# message or write nan or inf (tests/mutants_01.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME tests/mutants_01
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutants_01.py
+          $<TARGET_FILE:gmpm> ${CMAKE_SOURCE_DIR}/prm --per-scene 4 --jobs 1)
+# It runs for minutes on one core: start it first (COST) under ctest -j.
+set_tests_properties(tests/mutants_01 PROPERTIES TIMEOUT 1500 COST 10000)

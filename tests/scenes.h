@@ -4,11 +4,40 @@
 // Scenes shared by several tests.
 
 #include <cmath>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "statistics_table.h"
 #include "tests.h"
+
+/**
+ * The 'set' lines of @p defaults whose entry @p overrides does not set,
+ * then @p overrides: gmpm refuses an entry set twice.
+ */
+inline std::string
+merged_entries(const std::string &defaults, const std::string &overrides)
+{
+  const auto name = [](const std::string &line) {
+    std::istringstream words(line.substr(0, line.find('=')));
+    std::string        word, result;
+    words >> word; // "set"
+    while (words >> word)
+      result += word + " ";
+    return result;
+  };
+  std::set<std::string> overridden;
+  std::istringstream    over(overrides);
+  for (std::string line; std::getline(over, line);)
+    overridden.insert(name(line));
+  std::string        merged;
+  std::istringstream in(defaults);
+  for (std::string line; std::getline(in, line);)
+    if (overridden.count(name(line)) == 0)
+      merged += line + "\n";
+  return merged + overrides;
+}
 
 /**
  * A "Materials" subsection with one linear elastic material @p name of
@@ -55,9 +84,11 @@ subsection Output
 /**
  * Write the rebounding grain of Section 8.3 (as prm/rebounding_grain.prm:
  * HMX disk of radius 4.5 dx at -100 m/s between rigid walls on 17 x 17
- * cells, or @p cells x @p cells of the same domain) to @p name, output to
- * @p directory, with the extra entries @p time_integration and @p material
- * in those subsections and the extra subsections @p subsections.
+ * cells, or @p cells x @p cells of the same domain; or at @p velocity) to
+ * @p name, output to @p directory, with the extra entries
+ * @p time_integration and @p material in those subsections (entries of
+ * @p material replace the scene's) and the extra subsections
+ * @p subsections.
  */
 inline void
 write_rebounding_grain(const std::string &name,
@@ -65,7 +96,8 @@ write_rebounding_grain(const std::string &name,
                        const std::string &time_integration,
                        const std::string &subsections = "",
                        const std::string &material    = "",
-                       const std::string &cells       = "17")
+                       const std::string &cells       = "17",
+                       const std::string &velocity    = "-100, 0")
 {
   write_file(name,
              R"(
@@ -76,11 +108,13 @@ subsection Geometry
 end
 subsection Materials
   subsection Material 1
-    set Name = HMX
-    set Density = 1900
-    set Bulk modulus = 11.36e9
-    set Shear modulus = 7.48e9
-)" + material + R"(
+)" +
+               merged_entries("    set Name = HMX\n"
+                              "    set Density = 1900\n"
+                              "    set Bulk modulus = 11.36e9\n"
+                              "    set Shear modulus = 7.48e9\n",
+                              material) +
+               R"(
   end
 end
 subsection Grains
@@ -88,7 +122,8 @@ subsection Grains
     set Center = 6.0885e-5, 6.9003e-5
     set Radius = 3.6531e-5
     set Material = HMX
-    set Velocity = -100, 0
+    set Velocity = )" +
+               velocity + R"(
   end
 end
 subsection Time integration
@@ -108,7 +143,7 @@ end
 /**
  * The rebounding grain with the implicit solver of Table III but the
  * weighted Jacobi preconditioner, and the extra entries
- * @p implicit_solver in that subsection.
+ * @p implicit_solver in that subsection (they replace the scene's).
  */
 inline void
 write_implicit_rebounding_grain(const std::string &name,
@@ -117,14 +152,16 @@ write_implicit_rebounding_grain(const std::string &name,
                                 const std::string &implicit_solver,
                                 const std::string &material = "")
 {
-  write_rebounding_grain(name,
-                         directory,
-                         "  set Integrator = implicit\n" + time_integration,
-                         "subsection Implicit solver\n"
-                         "  set Characteristic velocity = 100\n"
-                         "  set Preconditioner = weighted Jacobi\n" +
-                           implicit_solver + "\nend",
-                         material);
+  write_rebounding_grain(
+    name,
+    directory,
+    "  set Integrator = implicit\n" + time_integration,
+    "subsection Implicit solver\n" +
+      merged_entries("  set Characteristic velocity = 100\n"
+                     "  set Preconditioner = weighted Jacobi\n",
+                     implicit_solver) +
+      "\nend",
+    material);
 }
 
 /**

@@ -7,6 +7,7 @@
 #include <deal.II/base/logstream.h>
 #include <deal.II/base/mpi.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -67,6 +68,35 @@ inline std::string
 check(const bool condition)
 {
   return condition ? "yes" : "NO";
+}
+
+/**
+ * The "Additional information" of a deal.II exception (the ExcMessage text)
+ * on one line: deal.II wraps it over indented lines.
+ */
+inline std::string
+exception_text(const ExceptionBase &e)
+{
+  std::string       what   = e.what();
+  const std::string header = "Additional information:";
+  const std::size_t start  = what.find(header);
+  if (start != std::string::npos)
+    what = what.substr(start + header.size());
+  for (const std::string end : {"Stacktrace:", "----------"})
+    if (what.find(end) != std::string::npos)
+      what = what.substr(0, what.find(end));
+  std::string text;
+  for (const char c : what)
+    if (std::isspace(static_cast<unsigned char>(c)))
+      {
+        if (!text.empty() && text.back() != ' ')
+          text += ' ';
+      }
+    else
+      text += c;
+  if (!text.empty() && text.back() == ' ')
+    text.pop_back();
+  return text;
 }
 
 #endif

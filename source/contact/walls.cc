@@ -43,6 +43,18 @@ namespace gmpm
 
 
   template <int dim>
+  double
+  Walls<dim>::max_speed() const
+  {
+    double speed = 0;
+    for (unsigned int side = 0; side < 2 * dim; ++side)
+      if (boundary.is_wall(side))
+        speed = std::max(speed, velocity[side].norm());
+    return speed;
+  }
+
+
+  template <int dim>
   ContactLedger
   Walls<dim>::apply(const GrainField<dim>                      &grain,
                     LinearAlgebra::distributed::Vector<double> &momentum,

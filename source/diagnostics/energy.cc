@@ -2,6 +2,9 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
+#include <limits>
+
 namespace gmpm
 {
   template <int dim>
@@ -24,6 +27,8 @@ namespace gmpm
     using PP = PointProperties<dim>;
     // Summed in one reduction: k, K, s, mass, momentum.
     std::vector<double> sums(4 + dim, 0.);
+    double              min_ratio = std::numeric_limits<double>::max();
+    double              max_ratio = 0;
     for (const auto &particle : points.handler())
       {
         const ArrayView<const double> q = particle.get_properties();
@@ -39,6 +44,9 @@ namespace gmpm
                                       PP::get_state(q.data(),
                                                     model.n_state_variables()));
         sums[3] += m;
+        const double ratio = q[PP::volume] * model.density() / m;
+        min_ratio          = std::min(min_ratio, ratio);
+        max_ratio          = std::max(max_ratio, ratio);
         for (unsigned int d = 0; d < dim; ++d)
           sums[4 + d] += m * v[d];
       }
@@ -60,7 +68,9 @@ namespace gmpm
     e.mass             = sums[3];
     for (unsigned int d = 0; d < dim; ++d)
       e.momentum[d] = sums[4 + d];
-    e.n_points = points.n_global_points();
+    e.n_points         = points.n_global_points();
+    e.min_volume_ratio = Utilities::MPI::min(min_ratio, communicator);
+    e.max_volume_ratio = Utilities::MPI::max(max_ratio, communicator);
     return e;
   }
 

@@ -144,8 +144,7 @@ namespace gmpm
     for (unsigned int j = 0; j < owned_nodes.size(); ++j)
       for (unsigned int side = 0; side < 2 * dim; ++side)
         if ((grid_nodes.node_sides(owned_nodes[j]) & (1u << side)) != 0 &&
-            boundary.sides[side] != parameters::BoundaryType::open &&
-            boundary.sides[side] != parameters::BoundaryType::periodic)
+            boundary.is_wall(side))
           walls.push_back({j * dim + side / 2, side});
 
     periodic_nodes.reinit(grid_nodes.periodic(),

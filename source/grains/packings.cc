@@ -162,6 +162,10 @@ namespace gmpm
               continue;
             AssertThrow(false, ExcMessage(where + "a field is not a number."));
           }
+        for (const double value : numbers)
+          AssertThrow(std::isfinite(value),
+                      ExcMessage(where + "every position, radius and velocity "
+                                         "must be a finite number."));
         Disk<dim> disk;
         for (unsigned int d = 0; d < dim; ++d)
           {

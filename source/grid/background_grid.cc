@@ -150,6 +150,22 @@ namespace gmpm
 
 
   template <int dim>
+  unsigned int
+  BackgroundGrid<dim>::side_beyond(const Point<dim> &x) const
+  {
+    for (unsigned int d = 0; d < dim; ++d)
+      if (!periodic[d])
+        {
+          if (x[d] < lower[d])
+            return 2 * d;
+          if (x[d] > upper[d])
+            return 2 * d + 1;
+        }
+    return numbers::invalid_unsigned_int;
+  }
+
+
+  template <int dim>
   const parallel::distributed::Triangulation<dim> &
   BackgroundGrid<dim>::triangulation() const
   {

@@ -141,6 +141,26 @@ namespace gmpm
 
 
     template <int dim>
+    bool
+    Boundary<dim>::is_wall(const unsigned int side) const
+    {
+      return sides[side] != BoundaryType::open &&
+             sides[side] != BoundaryType::periodic;
+    }
+
+
+    template <int dim>
+    std::array<bool, 2 * dim>
+    Boundary<dim>::wall_sides() const
+    {
+      std::array<bool, 2 * dim> walls;
+      for (unsigned int side = 0; side < 2 * dim; ++side)
+        walls[side] = is_wall(side);
+      return walls;
+    }
+
+
+    template <int dim>
     std::vector<Tensor<1, dim>>
     periodic_shifts(const Tensor<1, dim>        &lengths,
                     const std::array<bool, dim> &periodic)

@@ -298,10 +298,11 @@ namespace gmpm
                           "follow (0 with a 'Grain set').");
         prm.declare_entry("Points per cell",
                           "2",
-                          Patterns::Integer(1),
+                          Patterns::Integer(1, 100),
                           "k: each grain is seeded with the points of a "
                           "regular k x k (x k) sub-grid of every cell that "
-                          "fall inside its shape; m_p = rho V_p.");
+                          "fall inside its shape; m_p = rho V_p; 1 <= k <= "
+                          "100.");
         for (unsigned int g = 0; g < n_grains; ++g)
           {
             prm.enter_subsection("Grain " + std::to_string(g + 1));
@@ -486,6 +487,16 @@ namespace gmpm
             const unsigned int along = columns ? 1 : 0;
             const double       cycles =
               (upper_corner[along] - lower_corner[along]) / (2 * radius + gap);
+            // Rows sqrt(3) r apart of (length / (2 r + gap)) disks each.
+            const double rows =
+              (upper_corner[1 - along] - lower_corner[1 - along]) /
+              (std::sqrt(3.) * radius + gap);
+            require(cycles * rows <= max_grains,
+                    path + "Radius",
+                    to_text(radius),
+                    "the packing would hold about " + to_text(cycles * rows) +
+                      " disks, more than the " + std::to_string(max_grains) +
+                      " grains a scene may have.");
             if (periodic_rows)
               require(std::abs(cycles - std::round(cycles)) < 1e-9 * cycles,
                       path + "Upper corner",
@@ -509,6 +520,24 @@ namespace gmpm
                     "0",
                     "a random packing needs a number of disks or a fill "
                     "fraction.");
+            require(count <= max_grains,
+                    path + "Number of disks",
+                    std::to_string(count),
+                    "a scene has at most " + std::to_string(max_grains) +
+                      " grains.");
+            double box_volume = 1;
+            for (unsigned int d = 0; d < dim; ++d)
+              box_volume *= upper_corner[d] - lower_corner[d];
+            const double mean_disk =
+              (dim == 2 ? M_PI : 4. * M_PI / 3.) *
+              std::pow(0.5 * (min_radius + max_radius), dim);
+            require(count > 0 || fill * box_volume / mean_disk <= max_grains,
+                    path + "Fill fraction",
+                    to_text(fill),
+                    "the packing would hold about " +
+                      to_text(fill * box_volume / mean_disk) +
+                      " disks of the mean radius, more than the " +
+                      std::to_string(max_grains) + " grains a scene may have.");
             for (unsigned int d = 0; d < dim; ++d)
               require(upper_corner[d] - lower_corner[d] > 2 * max_radius,
                       path + "Upper corner",
@@ -527,7 +556,15 @@ namespace gmpm
     {
       std::vector<Disk<dim>> disks;
       if (type == GrainSetType::file)
-        disks = read_disks<dim>(file);
+        {
+          disks = read_disks<dim>(file);
+          require(disks.size() <= max_grains,
+                  "Grains/Grain set/File",
+                  file,
+                  "the file lists " + std::to_string(disks.size()) +
+                    " disks, more than the " + std::to_string(max_grains) +
+                    " grains a scene may have.");
+        }
       else if (type == GrainSetType::random_packing)
         disks = random_packing<dim>(lower_corner,
                                     upper_corner,

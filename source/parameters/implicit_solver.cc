@@ -20,6 +20,17 @@ namespace gmpm
                           "for the grid equations) and conserves energy up "
                           "to the lumped-mass decrement, 1 is first order "
                           "and dissipative, Eq. (85).");
+        prm.declare_entry(
+          "Energy bound tolerance",
+          "0.01",
+          Patterns::Double(0),
+          "With theta >= 1/2 the scheme keeps E^n <= E^0 + W^n, Eqs. "
+          "(89)-(90), W^n the work done on the grains by walls, drivers, "
+          "bonds and gravity; a statistics row with (E^n - W^n - E^0) / E_s "
+          "above this tolerance stops the run with a message naming the "
+          "step and the range of the point volume ratios V/V^0 (the bound "
+          "assumes small strain: the linear material does no conservative "
+          "work on large volume changes). 0 means no check (-).");
         prm.declare_entry("Tolerance",
                           "1e-6",
                           Patterns::Double(),
@@ -182,7 +193,8 @@ namespace gmpm
         check(max_time_step_factor > 0,
               "Maximum time step factor",
               "must be > 0.");
-        max_halvings = prm.get_integer("Maximum halvings");
+        max_halvings           = prm.get_integer("Maximum halvings");
+        energy_bound_tolerance = prm.get_double("Energy bound tolerance");
       }
       prm.leave_subsection();
     }

@@ -1,7 +1,10 @@
+#include <gmpm/parameters/input_file.h>
 #include <gmpm/parameters/pattern_tools.h>
 #include <gmpm/parameters/run_parameters.h>
 
-#include <fstream>
+#include <cmath>
+#include <sstream>
+#include <unistd.h>
 
 namespace gmpm
 {
@@ -19,13 +22,11 @@ namespace gmpm
       }
 
 
-      void
-      check_file_exists(const std::string &filename)
+      /** Physical memory of this machine (bytes). */
+      double
+      physical_memory()
       {
-        std::ifstream in(filename);
-        AssertThrow(in.good(),
-                    ExcMessage("Cannot open the parameter file <" + filename +
-                               ">."));
+        return double(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
       }
     } // namespace
 
@@ -33,7 +34,7 @@ namespace gmpm
     FileLayout
     FileLayout::read(const std::string &filename)
     {
-      check_file_exists(filename);
+      check_input_file(filename);
       ParameterHandler prm;
       declare_dimension(prm);
       prm.enter_subsection("Materials");
@@ -48,9 +49,18 @@ namespace gmpm
       layout.dimension = prm.get_integer("Dimension");
       prm.enter_subsection("Materials");
       layout.n_materials = prm.get_integer("Number of materials");
+      require(layout.n_materials <= max_materials,
+              "Materials/Number of materials",
+              prm.get("Number of materials"),
+              "at most " + std::to_string(max_materials) +
+                " materials can be listed.");
       prm.leave_subsection();
       prm.enter_subsection("Grains");
       layout.n_grains = prm.get_integer("Number of grains");
+      require(layout.n_grains <= max_grains,
+              "Grains/Number of grains",
+              prm.get("Number of grains"),
+              "a scene has at most " + std::to_string(max_grains) + " grains.");
       prm.leave_subsection();
       return layout;
     }
@@ -62,6 +72,15 @@ namespace gmpm
                                            const FileLayout &layout)
     {
       declare_dimension(prm);
+      prm.declare_entry(
+        "Memory limit",
+        "0",
+        Patterns::Double(0),
+        "A scene whose estimated memory (about 1.6 kB per grid cell and 0.8 "
+        "kB per material point in 2D, twice that in 3D, measured on one "
+        "rank) exceeds this many GiB is refused before anything is "
+        "allocated; 0 means the physical memory of the machine. For a run "
+        "over several machines give their total.");
       Geometry<dim>::declare_parameters(prm);
       Materials::declare_parameters(prm, layout.n_materials);
       Grains<dim>::declare_parameters(prm, layout.n_grains);
@@ -79,6 +98,7 @@ namespace gmpm
     RunParameters<dim>::parse_parameters(ParameterHandler  &prm,
                                          const std::string &filename)
     {
+      memory_limit = prm.get_double("Memory limit");
       geometry.parse_parameters(prm);
       materials.parse_parameters(prm);
       grains.parse_parameters(prm);
@@ -89,6 +109,53 @@ namespace gmpm
       output.parse_parameters(prm, filename);
       stress_diagnostics.parse_parameters(prm);
       check_consistency();
+      check_memory();
+    }
+
+
+    template <int dim>
+    void
+    RunParameters<dim>::check_memory() const
+    {
+      double cells = 1, cell_volume = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          cells *= geometry.n_cells[d];
+          cell_volume *= (geometry.upper_corner[d] - geometry.lower_corner[d]) /
+                         geometry.n_cells[d];
+        }
+      // Points: k^dim per cell of each grain's bounding box (an upper bound).
+      const double per_cell = std::pow(double(grains.points_per_cell), dim);
+      double       points   = 0;
+      for (const Grain<dim> &grain : grains.grains)
+        {
+          const auto box    = grain.bounding_box();
+          double     volume = 1;
+          for (unsigned int d = 0; d < dim; ++d)
+            volume *= box.second[d] - box.first[d];
+          points += std::ceil(volume / cell_volume) * per_cell;
+        }
+      const double scale       = dim == 2 ? 1 : 2;
+      const double cell_bytes  = scale * 1600 * cells;
+      const double point_bytes = scale * 800 * points;
+      const double bytes =
+        cell_bytes + point_bytes + 16. * stress_diagnostics.histogram_bins;
+      const double limit =
+        memory_limit > 0 ? memory_limit * (1 << 30) : physical_memory();
+      std::ostringstream estimate;
+      estimate << "the scene needs about " << bytes / (1 << 30) << " GiB ("
+               << cells << " cells, up to " << points
+               << " material points), more than 'Memory limit' = "
+               << limit / (1 << 30)
+               << " GiB (0: the machine's memory). Use fewer cells or points "
+                  "per cell, or raise the limit.";
+      const bool cells_dominate = cell_bytes >= point_bytes;
+      require(bytes <= limit,
+              cells_dominate ? "Geometry/Number of cells" :
+                               "Grains/Points per cell",
+              cells_dominate ? to_text(cells) :
+                               std::to_string(grains.points_per_cell),
+              estimate.str());
     }
 
 

@@ -21,7 +21,7 @@ namespace gmpm
                           "particle VTU; > 0 (-).");
         prm.declare_entry("Histogram bins",
                           "50",
-                          Patterns::Integer(1),
+                          Patterns::Integer(1, 1000000),
                           "Number of equal bins of the histogram of the "
                           "in-plane principal stress difference sigma_1 - "
                           "sigma_2 (Fig. 15), weighted by point volume.");

@@ -40,6 +40,17 @@ namespace gmpm
                           Patterns::Integer(0),
                           "Stop after this many steps even if the end time "
                           "is not reached; 0 means no limit.");
+        prm.declare_entry(
+          "Maximum predicted steps",
+          "1e7",
+          Patterns::Double(0),
+          "Before the run, the number of steps is predicted as End time "
+          "over the time step at t = 0 (the CFL step alpha dx / s of Eq. "
+          "(122), the point-speed and strain-increment limits, or 'Time "
+          "step') and printed; a run predicted to need more than this many "
+          "steps (and not stopped earlier by 'Maximum number of steps') is "
+          "refused before anything is written (a wave speed or end time "
+          "off by orders of magnitude). 0 means no check.");
         prm.declare_entry("Time step control",
                           "CFL",
                           Patterns::Selection("CFL|fixed"),
@@ -52,7 +63,9 @@ namespace gmpm
         prm.declare_entry("CFL number",
                           "0.25",
                           Patterns::Double(),
-                          "alpha in Eq. (122) (-), 0 < alpha <= 1.");
+                          "alpha in Eq. (122) (-), 0 < alpha <= 1; also "
+                          "no point moves more than alpha cells in a step: "
+                          "dt <= alpha dx / (max |v_p| + max |v_wall|).");
         prm.declare_entry("Maximum strain increment",
                           "0.01",
                           Patterns::Double(),
@@ -102,11 +115,12 @@ namespace gmpm
                 "Time integration/End time",
                 prm.get("End time"),
                 "the end time must be > 0 s.");
-        max_steps         = prm.get_integer("Maximum number of steps");
-        time_step_control = prm.get("Time step control") == "CFL" ?
-                              TimeStepControl::cfl :
-                              TimeStepControl::fixed;
-        cfl_number        = prm.get_double("CFL number");
+        max_steps           = prm.get_integer("Maximum number of steps");
+        max_predicted_steps = prm.get_double("Maximum predicted steps");
+        time_step_control   = prm.get("Time step control") == "CFL" ?
+                                TimeStepControl::cfl :
+                                TimeStepControl::fixed;
+        cfl_number          = prm.get_double("CFL number");
         require(cfl_number > 0 && cfl_number <= 1,
                 "Time integration/CFL number",
                 prm.get("CFL number"),

@@ -24,14 +24,19 @@ namespace gmpm
     : prm(parameters)
     , communicator(communicator)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
-    , timer(communicator, pcout, TimerOutput::summary, TimerOutput::wall_times)
+    , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
     , grid(parameters.geometry,
            communicator,
            parameters.boundary.periodic_directions())
     , grid_nodes(grid)
     , materials(create_material_models<dim>(parameters.materials))
     , points(grid, n_state_variables(materials))
-    , transfer(grid, grid_nodes, points, materials, parameters.grain_material)
+    , transfer(grid,
+               grid_nodes,
+               points,
+               materials,
+               parameters.grain_material,
+               parameters.boundary.wall_sides())
     , prescribed_motion(parameters.grains)
     , contact(parameters.grains.grains.size() > 1 ?
                 std::make_unique<GrainContact<dim>>(grid_nodes,
@@ -89,19 +94,69 @@ namespace gmpm
   {
     if (prm.time.time_step_control == parameters::TimeStepControl::fixed)
       return prm.time.fixed_time_step;
-    double dx = std::numeric_limits<double>::max();
-    for (unsigned int d = 0; d < dim; ++d)
-      dx = std::min(dx, grid.cell_size()[d]);
-    double s = 0;
-    for (const auto &m : materials)
-      s = std::max(s, m->wave_speed());
-    double dt = prm.time.cfl_number * dx / s; // Eq. (122)
+    double dt = cfl_time_step();
     if (prm.time.integrator == parameters::Integrator::implicit_theta)
       dt = std::min(prm.implicit_solver.max_time_step_factor * dt,
                     time_step_limit);
+    // Not in the paper: no point moves more than alpha cells towards a
+    // wall or another point in one step, also when the material is faster
+    // than its wave speed (then the contact could not stop it).
+    const double speed = transfer.max_point_speed() + walls.max_speed();
+    if (speed > 0)
+      dt = std::min(dt, prm.time.cfl_number * min_cell_size() / speed);
     if (max_strain_rate > 0) // Eqs. (119), (123)
       dt = std::min(dt, prm.time.max_strain_increment / max_strain_rate);
     return dt;
+  }
+
+
+  template <int dim>
+  double
+  Simulator<dim>::min_cell_size() const
+  {
+    double dx = std::numeric_limits<double>::max();
+    for (unsigned int d = 0; d < dim; ++d)
+      dx = std::min(dx, grid.cell_size()[d]);
+    return dx;
+  }
+
+
+  template <int dim>
+  double
+  Simulator<dim>::cfl_time_step() const
+  {
+    double s = 0;
+    for (const auto &m : materials)
+      s = std::max(s, m->wave_speed());
+    return prm.time.cfl_number * min_cell_size() / s; // Eq. (122)
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::check_predicted_steps() const
+  {
+    const double       dt0   = time_step(transfer.max_strain_rate(grains));
+    const double       steps = std::ceil(prm.time.end_time / dt0);
+    std::ostringstream prediction;
+    prediction << "about "
+               << (std::isfinite(steps) ? steps :
+                                          std::numeric_limits<double>::max())
+               << " steps (dt = " << dt0
+               << " s at t = 0, to t = " << prm.time.end_time << " s)";
+    pcout << "Predicted: " << prediction.str() << std::endl;
+    const double limit = prm.time.max_predicted_steps;
+    const bool   stopped_earlier =
+      prm.time.max_steps > 0 && prm.time.max_steps <= limit;
+    std::ostringstream refusal;
+    refusal << "The run would need " << prediction.str()
+            << ", more than 'Time integration/Maximum predicted steps' = "
+            << limit
+            << ". Check 'Time integration/End time', 'CFL number' and 'Time "
+               "step', and the elastic moduli and densities (the wave "
+               "speed), or raise the limit.";
+    AssertThrow(limit == 0 || stopped_earlier || steps <= limit,
+                ExcMessage(refusal.str()));
   }
 
 
@@ -248,10 +303,43 @@ namespace gmpm
                      "value); the statistics so far are kept.";
           AssertThrow(false, ExcMessage(message.str()));
         }
+    if (prm.time.integrator == parameters::Integrator::implicit_theta)
+      check_energy_bound(energy);
     if (grain_statistics)
       grain_statistics->write(step,
                               time,
                               measure_grain_motion(points, grains.size()));
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::check_energy_bound(const EnergyBalance<dim> &energy) const
+  {
+    const double tolerance = prm.implicit_solver.energy_bound_tolerance;
+    if (tolerance == 0 || energy_scale == 0)
+      return;
+    const double work = statistics["normal_contact_work"] +
+                        statistics["bond_work"] + statistics["gravity_work"] +
+                        statistics["driven_grain_work"];
+    const double excess =
+      (energy.total() - work - initial_energy) / energy_scale;
+    if (excess <= tolerance)
+      return;
+    std::ostringstream message;
+    message << "Step " << step << ", t = " << time
+            << " s: the total energy exceeds the bound E^n <= E^0 + W^n of "
+               "the theta scheme (Eqs. (89)-(90), W^n the work of walls, "
+               "drivers, bonds and gravity) by "
+            << excess
+            << " E_s, more than 'Implicit solver/Energy bound tolerance' = "
+            << tolerance << ". The point volumes range over V/V0 = "
+            << energy.min_volume_ratio << " ... " << energy.max_volume_ratio
+            << ": the bound holds for small strains, and the linear material "
+               "does no conservative work on volume changes of order one "
+               "(an impact near the wave speed); else check that Newton "
+               "converges ('Implicit solver/Tolerance').";
+    AssertThrow(false, ExcMessage(message.str()));
   }
 
 
@@ -270,6 +358,29 @@ namespace gmpm
   void
   Simulator<dim>::initialize()
   {
+    time_step_limit = std::numeric_limits<double>::infinity();
+    {
+      TimerOutput::Scope t(timer, "locate and particles to grid");
+      transfer.locate(grains);
+      transfer.particles_to_grid(grains, contact_fields());
+      if (const unsigned int n_attached =
+            prescribed_motion.attach_to_walls(grains, prm.boundary))
+        {
+          pcout << n_attached << " grain(s) attached to walls" << std::endl;
+          // Attached grains start with their wall's velocity.
+          using PP = PointProperties<dim>;
+          for (auto &particle : points.handler())
+            {
+              double            *q = particle.get_properties().data();
+              const unsigned int g = q[PP::grain];
+              if (prescribed_motion.is_driven(g))
+                PP::set_velocity(q, prescribed_motion.velocity(g));
+            }
+          transfer.particles_to_grid(grains, contact_fields());
+        }
+    }
+    check_predicted_steps();
+
     const std::string &dir = prm.output.directory;
     std::string        failure;
     if (Utilities::MPI::this_mpi_process(communicator) == 0)
@@ -303,28 +414,8 @@ namespace gmpm
           << Utilities::MPI::n_mpi_processes(communicator)
           << " MPI rank(s); writing to " << dir << std::endl;
 
-    start         = std::chrono::steady_clock::now();
-    last_progress = start;
-    {
-      TimerOutput::Scope t(timer, "locate and particles to grid");
-      transfer.locate(grains);
-      transfer.particles_to_grid(grains, contact_fields());
-      if (const unsigned int n_attached =
-            prescribed_motion.attach_to_walls(grains, prm.boundary))
-        {
-          pcout << n_attached << " grain(s) attached to walls" << std::endl;
-          // Attached grains start with their wall's velocity.
-          using PP = PointProperties<dim>;
-          for (auto &particle : points.handler())
-            {
-              double            *q = particle.get_properties().data();
-              const unsigned int g = q[PP::grain];
-              if (prescribed_motion.is_driven(g))
-                PP::set_velocity(q, prescribed_motion.velocity(g));
-            }
-          transfer.particles_to_grid(grains, contact_fields());
-        }
-    }
+    start                            = std::chrono::steady_clock::now();
+    last_progress                    = start;
     const EnergyBalance<dim> initial = energy_balance();
     initial_energy                   = initial.total();
     max_energy                       = 0;
@@ -332,7 +423,6 @@ namespace gmpm
     ledger                           = EnergyLedger();
     n_frames                         = 0;
     accumulated_histogram.reset();
-    time_step_limit = std::numeric_limits<double>::infinity();
     if (prm.output.write_grain_statistics)
       grain_statistics =
         std::make_unique<GrainStatistics<dim>>(dir + "/grain_statistics",
@@ -473,6 +563,7 @@ namespace gmpm
             << ", residual evaluations " << summary.residual_evaluations
             << ", preconditioner builds " << summary.preconditioner_builds
             << ", dt halvings " << summary.halvings << std::endl;
+    timer.print_summary();
     return summary;
   }
 

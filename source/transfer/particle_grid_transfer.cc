@@ -1,4 +1,6 @@
 #include <gmpm/fields/footprints.h>
+#include <gmpm/io/collective_check.h>
+#include <gmpm/parameters/boundary.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
 
 #include <deal.II/base/mpi.h>
@@ -18,12 +20,14 @@ namespace gmpm
     const GridNodes<dim>                                   &grid_nodes,
     MaterialPoints<dim>                                    &points,
     const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
-    const std::vector<unsigned int>                        &grain_material)
+    const std::vector<unsigned int>                        &grain_material,
+    const std::array<bool, 2 * dim>                        &wall_sides)
     : grid(grid)
     , grid_nodes(grid_nodes)
     , points(points)
     , materials(materials)
     , grain_material(grain_material)
+    , wall_sides(wall_sides)
     , shape(FE_Q<dim>(1))
   {}
 
@@ -197,6 +201,21 @@ namespace gmpm
 
 
   template <int dim>
+  double
+  ParticleGridTransfer<dim>::max_point_speed() const
+  {
+    using PP                = PointProperties<dim>;
+    double max_speed_square = 0;
+    for (const PointCache &c : cache)
+      max_speed_square = std::max(max_speed_square,
+                                  PP::get_velocity(c.properties).norm_square());
+    return std::sqrt(
+      Utilities::MPI::max(max_speed_square,
+                          grid.triangulation().get_communicator()));
+  }
+
+
+  template <int dim>
   typename ParticleGridTransfer<dim>::InternalWork
   ParticleGridTransfer<dim>::internal_force(const double dt,
                                             const double theta,
@@ -232,6 +251,7 @@ namespace gmpm
     // The state at level 1 of one point; the points keep level 0 unless
     // the step commits.
     std::vector<double> new_state(max_state);
+    std::string         failure;
     for (PointCache &c : cache)
       {
         double                       *q = c.properties;
@@ -253,6 +273,20 @@ namespace gmpm
         const double V = centred ? theta * V1 + (1 - theta) * V0 : V1;
         const SymmetricTensor<2, dim> sigma =
           centred ? theta * sigma1 + (1 - theta) * sigma0 : sigma1;
+        if (commit && !(V1 > 0) && failure.empty())
+          {
+            std::ostringstream message;
+            message << "A material point of grain " << c.grain + 1
+                    << " was compressed to the volume " << V1 << " (V/V0 = "
+                    << V1 * material[c.grain]->density() / q[PP::mass]
+                    << ") by a strain increment of trace " << trace(de)
+                    << " in a step of " << dt
+                    << " s (Eq. (39)): the material is compressed far beyond "
+                       "the range of the small-strain model. Lower the "
+                       "impact speed or 'Time integration/Maximum strain "
+                       "increment', or refine the grid.";
+            failure = message.str();
+          }
         if (commit)
           {
             const MaterialModel<dim> &model = *material[c.grain];
@@ -290,6 +324,8 @@ namespace gmpm
                   q[PP::mass] * c.shape_value[k] * sigma[d][e];
       }
 
+    if (commit)
+      collective_check(failure, grid.triangulation().get_communicator());
     for (auto &grain : grains)
       {
         grain->assemble(grain->force());
@@ -342,9 +378,28 @@ namespace gmpm
             failure.empty())
           {
             std::ostringstream where;
-            where << "a material point of grain " << c.grain + 1 << " at ("
-                  << particle->get_location()
-                  << ") took a non-finite velocity from the grid";
+            where << "The time step became unstable: a material point of "
+                     "grain "
+                  << c.grain + 1 << " at (" << particle->get_location()
+                  << ") took a non-finite velocity from the grid. Lower "
+                     "'Time integration/CFL number' or 'Maximum strain "
+                     "increment'.";
+            failure = where.str();
+          }
+        const Point<dim>   x    = particle->get_location() + dt * x_velocity;
+        const unsigned int side = grid.side_beyond(x);
+        if (side != numbers::invalid_unsigned_int && wall_sides[side] &&
+            failure.empty())
+          {
+            const std::string name = parameters::Boundary<dim>::side_name(side);
+            std::ostringstream where;
+            where << "A material point of grain " << c.grain + 1 << " at ("
+                  << particle->get_location() << ") moving at "
+                  << x_velocity.norm() << " m/s would cross the " << name
+                  << " wall ('Boundary/" << name << "') in a step of " << dt
+                  << " s: the wall contact did not stop it. Lower 'Time "
+                     "integration/CFL number' (a point moves at most alpha "
+                     "cells per step) or the speed of the grain or wall.";
             failure = where.str();
           }
         const double m_p = c.properties[PP::mass];
@@ -354,25 +409,12 @@ namespace gmpm
           0.5 * m_p * (nodal_dv_square - dv.norm_square());
         for (unsigned int d = 0; d < dim; ++d)
           c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
-        particle->set_location(
-          grid.wrap(particle->get_location() + dt * x_velocity)); // Eq. (42)
+        particle->set_location(grid.wrap(x));      // Eq. (42)
         energy.mass_displacement[c.grain] += m_p * dt * x_velocity;
       }
     // Stop on every rank, with the output so far, rather than drop the
     // point silently.
-    const MPI_Comm     comm = grid.triangulation().get_communicator();
-    const unsigned int failed_rank =
-      Utilities::MPI::min(failure.empty() ?
-                            Utilities::MPI::n_mpi_processes(comm) :
-                            Utilities::MPI::this_mpi_process(comm),
-                          comm);
-    AssertThrow(failed_rank == Utilities::MPI::n_mpi_processes(comm),
-                ExcMessage(
-                  "The time step became unstable: on rank " +
-                  std::to_string(failed_rank) + ", " +
-                  (failure.empty() ? std::string("a point") : failure) +
-                  ". Lower 'Time integration/CFL number' or 'Maximum strain "
-                  "increment'."));
+    collective_check(failure, grid.triangulation().get_communicator());
     points.sort_into_cells();
     return energy;
   }

@@ -44,6 +44,11 @@ namespace gmpm
     void
     set_time(const double time);
 
+    /** Largest wall speed |v_wall| (m/s) at the time of set_time(), over
+     *  the sides that are walls; 0 without walls. */
+    double
+    max_speed() const;
+
     /**
      * Apply Eqs. (49)-(54) to the trial momentum @p momentum of @p grain
      * (locally owned wall DoFs). The ledger counts the wall nodes

@@ -27,6 +27,10 @@ namespace gmpm
     /** sum_p m_p. */
     double                mass;
     types::particle_index n_points;
+    /** Smallest and largest volume ratio V_p / V_p^0 = V_p rho / m_p over
+     *  the points (-): how far the small-strain model is stretched. */
+    double min_volume_ratio;
+    double max_volume_ratio;
 
     /** k + s, the total energy E of Section 4.3. */
     double

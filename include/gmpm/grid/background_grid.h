@@ -56,6 +56,14 @@ namespace gmpm
     Point<dim>
     wrap(const Point<dim> &x) const;
 
+    /**
+     * The side (2d lower, 2d+1 upper) beyond which @p x lies in a
+     * direction that is not periodic, the lowest such side if several;
+     * numbers::invalid_unsigned_int when @p x is inside the domain there.
+     */
+    unsigned int
+    side_beyond(const Point<dim> &x) const;
+
     const parallel::distributed::Triangulation<dim> &
     triangulation() const;
     parallel::distributed::Triangulation<dim> &

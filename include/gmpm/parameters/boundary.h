@@ -61,6 +61,15 @@ namespace gmpm
       std::array<bool, dim>
       periodic_directions() const;
 
+      /** Whether side @p side stops material: a wall, clamped or attached
+       *  wall (not open, not periodic). */
+      bool
+      is_wall(const unsigned int side) const;
+
+      /** is_wall() of every side. */
+      std::array<bool, 2 * dim>
+      wall_sides() const;
+
       /** "Left", "Right", "Bottom", "Top", "Front", "Back". */
       static std::string
       side_name(const unsigned int side);

@@ -16,6 +16,9 @@ namespace gmpm
   {
     using namespace dealii;
 
+    /** Most grains of a scene, listed or in a grain set. */
+    constexpr unsigned int max_grains = 100000;
+
     enum class GrainShape
     {
       disk,

@@ -67,6 +67,9 @@ namespace gmpm
       double max_time_step_factor;
       /** Halvings of dt allowed in one step after Newton fails (8.2). */
       unsigned int max_halvings;
+      /** Largest (E^n - W^n - E^0) / E_s accepted, Eqs. (89)-(90); 0 = no
+       *  check. */
+      double energy_bound_tolerance;
 
       static void
       declare_parameters(ParameterHandler &prm);

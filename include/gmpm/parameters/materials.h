@@ -12,6 +12,9 @@ namespace gmpm
   {
     using namespace dealii;
 
+    /** Most materials of a scene ('Material N' subsections). */
+    constexpr unsigned int max_materials = 1000;
+
     /** Constitutive models a material can use (materials/ module). */
     enum class MaterialModel
     {

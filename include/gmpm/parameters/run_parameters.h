@@ -48,6 +48,8 @@ namespace gmpm
       StressDiagnostics    stress_diagnostics;
       /** Material index of every grain. */
       std::vector<unsigned int> grain_material;
+      /** Refuse scenes estimated to need more memory (GiB; 0: physical). */
+      double memory_limit;
 
       /** Declare every entry of a file with @p layout's counts. */
       static void
@@ -63,6 +65,9 @@ namespace gmpm
       /** Checks that involve several subsections. */
       void
       check_consistency();
+      /** Refuse a scene whose estimated memory exceeds memory_limit. */
+      void
+      check_memory() const;
     };
 
     /** Print every parameter with default and documentation (dim = 2). */

@@ -47,7 +47,9 @@ namespace gmpm
       ExplicitStressVelocity explicit_stress_velocity;
       double                 end_time;
       unsigned int           max_steps;
-      TimeStepControl        time_step_control;
+      /** Refuse a run predicted to need more steps; 0 = no check. */
+      double          max_predicted_steps;
+      TimeStepControl time_step_control;
       /** alpha in Eq. (122). */
       double cfl_number;
       /** Largest strain increment per step, Eqs. (119), (123). */

@@ -103,6 +103,20 @@ namespace gmpm
     contact_fields() const;
     double
     time_step(const double max_strain_rate) const;
+    /** Smallest cell edge (m). */
+    double
+    min_cell_size() const;
+    /** alpha dx / s of Eq. (122) with the fastest material's wave speed. */
+    double
+    cfl_time_step() const;
+    /** Print the least number of steps the run needs and refuse it above
+     *  'Maximum predicted steps', before anything is written. */
+    void
+    check_predicted_steps() const;
+    /** Stop an implicit run whose energy exceeds the bound (89)-(90) by
+     *  more than 'Energy bound tolerance' (after a statistics row). */
+    void
+    check_energy_bound(const EnergyBalance<dim> &energy) const;
     /** Set every entry of the statistics row of the current state. */
     void
     fill_statistics(const double              dt,
@@ -119,7 +133,10 @@ namespace gmpm
     const parameters::RunParameters<dim> &prm;
     const MPI_Comm                        communicator;
     ConditionalOStream                    pcout;
-    TimerOutput                           timer;
+    /** Wall times of rank 0's sections, printed by finish(); without
+     *  communication, so a run that stops with an error is never held up
+     *  by the timer and prints the error alone. */
+    TimerOutput timer;
 
     BackgroundGrid<dim>                              grid;
     GridNodes<dim>                                   grid_nodes;

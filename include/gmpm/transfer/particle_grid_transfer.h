@@ -9,6 +9,7 @@
 
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -30,14 +31,17 @@ namespace gmpm
     using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
 
     /**
-     * @p grain_material maps a grain to an entry of @p materials.
+     * @p grain_material maps a grain to an entry of @p materials;
+     * @p wall_sides marks the sides of the domain that are walls
+     * (parameters::Boundary::wall_sides()), which no point may cross.
      */
     ParticleGridTransfer(
       const BackgroundGrid<dim>                              &grid,
       const GridNodes<dim>                                   &grid_nodes,
       MaterialPoints<dim>                                    &points,
       const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
-      const std::vector<unsigned int>                        &grain_material);
+      const std::vector<unsigned int>                        &grain_material,
+      const std::array<bool, 2 *dim>                         &wall_sides = {});
 
     /**
      * Step 1-2 of a step: cache shape functions of every point and rebuild
@@ -71,6 +75,10 @@ namespace gmpm
      */
     double
     max_strain_rate(const Grains &grains) const;
+
+    /** Largest point speed |v_p| (m/s) over all points and ranks. */
+    double
+    max_point_speed() const;
 
     /**
      * Internal force f_gi = -sum_p grad_pi . sigma_p^theta V_p^theta, the
@@ -122,7 +130,9 @@ namespace gmpm
      * Eqs. (42)-(43) with the grid velocities v^0 (velocity()) and v^1
      * (new_velocity()): v_p += sum_i s_ip (v_i^1 - v_i^0) and
      * x_p += dt sum_i s_ip v_i^theta, v^theta = theta v^1 + (1 - theta)
-     * v^0; then the points are sorted into cells.
+     * v^0; then the points are sorted into cells. A non-finite velocity or
+     * a point that would cross a wall stops the run on every rank (before
+     * any point moves), naming the grain and the location.
      */
     TransferEnergy
     grid_to_particles(const double  dt,
@@ -152,6 +162,7 @@ namespace gmpm
     MaterialPoints<dim>                                    &points;
     const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials;
     const std::vector<unsigned int>                        &grain_material;
+    const std::array<bool, 2 * dim>                         wall_sides;
     const Q1Shape<dim>                                      shape;
     std::vector<PointCache>                                 cache;
   };
