@@ -6,7 +6,9 @@
 // (before: the last value, silently), an end time of 1e300 s and a bulk
 // modulus of 1e308 Pa (before: steps for ever). A grain at 1e6 m/s into a
 // wall (item 6; before: all points lost through the wall with exit 0) now
-// keeps every point: the point speed limits the time step.
+// keeps every point: the point speed limits the time step. Sizes that
+// would exhaust the memory (item 8) are refused before anything is
+// allocated.
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -80,9 +82,38 @@ main(int argc, char **argv)
   deallog << "bulk modulus 1e308: " << outcome("bad_input_02_stiff.prm")
           << std::endl;
 
+  // Sizes (item 8): the memory estimate against an explicit 'Memory limit'
+  // (the default, the machine's memory, would make the message depend on
+  // the machine), too many listed grains, a packing of too many disks.
+  write_rebounding_grain("bad_input_02_cells.prm",
+                         "bad_input_02_cells",
+                         "  set End time = 2e-6\n",
+                         "set Memory limit = 8\n",
+                         "",
+                         "100000");
+  deallog << "1e10 cells: " << outcome("bad_input_02_cells.prm") << std::endl;
+  write_file("bad_input_02_grains.prm",
+             "subsection Grains\n  set Number of grains = 200000\nend\n");
+  deallog << "200000 grains: " << outcome("bad_input_02_grains.prm")
+          << std::endl;
+  write_file("bad_input_02_packing.prm",
+             "subsection Geometry\n"
+             "  set Upper corner = 1e-3, 1e-3\n"
+             "end\n"
+             "subsection Grains\n"
+             "  set Number of grains = 0\n"
+             "  subsection Grain set\n"
+             "    set Type = hexagonal packing\n"
+             "    set Upper corner = 1e-3, 1e-3\n"
+             "    set Radius = 1e-7\n"
+             "  end\n"
+             "end\n");
+  deallog << "packing of radius 1e-7: " << outcome("bad_input_02_packing.prm")
+          << std::endl;
+
   bool written = false;
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-    for (const std::string name : {"twice", "end", "stiff"})
+    for (const std::string name : {"twice", "end", "stiff", "cells"})
       written = written || std::filesystem::exists("bad_input_02_" + name);
   deallog << "no output directory of a refused run: "
           << check(!Utilities::MPI::broadcast(MPI_COMM_WORLD, written, 0))
