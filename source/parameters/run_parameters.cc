@@ -57,10 +57,17 @@ namespace gmpm
       prm.leave_subsection();
       prm.enter_subsection("Grains");
       layout.n_grains = prm.get_integer("Number of grains");
-      require(layout.n_grains <= max_grains,
+      // Each listed grain declares a subsection of entries: 65537 of them
+      // took minutes before the file was even read.
+      constexpr unsigned int max_listed_grains = 10000;
+      require(layout.n_grains <= max_listed_grains,
               "Grains/Number of grains",
               prm.get("Number of grains"),
-              "a scene has at most " + std::to_string(max_grains) + " grains.");
+              "at most " + std::to_string(max_listed_grains) +
+                " grains can be listed one by one ('Grain N' subsections); "
+                "give more (up to " +
+                std::to_string(max_grains) +
+                ") as a 'Grain set' (a file or a packing).");
       prm.leave_subsection();
       return layout;
     }
