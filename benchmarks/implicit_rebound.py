@@ -33,6 +33,8 @@ import xml.etree.ElementTree as ET
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from wave_speed import decode  # noqa: E402
 
+from prm_text import last_settings_only
+
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DX = 1.38006e-4 / 17
 
@@ -82,7 +84,7 @@ def run(gmpm, work, name, prm, replace, extra, end_time):
             "  set Progress interval = 0\nend\n" % (name, end_time)
     text += extra
     path = os.path.join(work, name + ".prm")
-    open(path, "w").write(text)
+    open(path, "w").write(last_settings_only(text))
     start = time.monotonic()
     result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
     seconds = time.monotonic() - start

@@ -30,6 +30,8 @@ import subprocess
 import sys
 import tempfile
 
+from prm_text import last_settings_only
+
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -42,7 +44,7 @@ def run(gmpm, work, name, prm, replace, extra):
     text += "\nsubsection Output\n  set Directory = %s\n  set Progress interval = 0\nend\n" % name
     text += extra
     path = os.path.join(work, name + ".prm")
-    open(path, "w").write(text)
+    open(path, "w").write(last_settings_only(text))
     result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
     if result.returncode != 0:
         sys.exit("%s failed:\n%s%s" % (name, result.stdout, result.stderr))

@@ -22,7 +22,8 @@ explicit steps (alpha = 0.25) of the same grid for the cost of one explicit
 step.
 
 plate: benchmarks/stiff_plate.prm, the settling block under a plate 1000
-times stiffer, bonded to it, at dt = k dt_exp of the plate, --steps steps.
+times stiffer, bonded to it, at dt = k dt_exp of the plate, --steps steps,
+with both values of Preconditioner coupling (per grain, contact).
 
 Printed per run: steps, dt halvings, Newton and GMRES iterations (total and
 per Newton iteration), residual evaluations per step, preconditioner
@@ -37,6 +38,8 @@ import re
 import subprocess
 import sys
 import tempfile
+
+from prm_text import last_settings_only
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PRECONDITIONERS = ["weighted Jacobi", "algebraic multigrid", "geometric multigrid"]
@@ -54,7 +57,7 @@ def run(gmpm, work, name, text):
     text += "\nsubsection Output\n  set Directory = %s\n  set Output interval = 0\n" \
             "  set Progress interval = 0\nend\n" % name
     path = os.path.join(work, name + ".prm")
-    open(path, "w").write(text)
+    open(path, "w").write(last_settings_only(text))
     result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
     if result.returncode != 0:
         return {"failed": (result.stdout + result.stderr).strip().splitlines()[-1]}
@@ -74,23 +77,25 @@ def run(gmpm, work, name, text):
             "max_energy_change": float(finished.group(2))}
 
 
-HEADER = "%-34s %5s %4s %6s %6s %6s %7s %6s %9s" % (
+HEADER = "%-44s %5s %4s %6s %6s %6s %7s %6s %9s" % (
     "run", "steps", "halv", "Newton", "GMRES", "GM/N", "eval/st", "builds", "ms/step")
 
 
 def print_run(label, r, extra=""):
     if "failed" in r:
-        print("%-34s failed: %s" % (label, r["failed"]))
+        print("%-44s failed: %s" % (label, r["failed"]))
     else:
         per_newton = r["linear"] / r["newton"] if r["newton"] else 0
-        print("%-34s %5d %4d %6d %6d %6.2f %7.2f %6d %9.2f %s" % (
+        print("%-44s %5d %4d %6d %6d %6.2f %7.2f %6d %9.2f %s" % (
             label, r["steps"], r["halvings"], r["newton"], r["linear"], per_newton,
             r["evaluations"] / r["steps"], r["builds"], 1e3 * r["seconds"] / r["steps"], extra))
     sys.stdout.flush()
 
 
-def solver(preconditioner, levels=None, krylov=None, rebuild=None):
+def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None):
     text = "\nsubsection Implicit solver\n  set Preconditioner = %s\n" % preconditioner
+    if coupling:
+        text += "  set Preconditioner coupling = %s\n" % coupling
     if rebuild:
         text += "  set Preconditioner rebuild interval = %d\n" % rebuild
     if levels:
@@ -148,11 +153,13 @@ def plate(gmpm, work, factors, steps):
     print("settling block under a plate 1000 x stiffer, %d steps per run" % steps)
     print(HEADER)
     for k in factors:
-        for p in PRECONDITIONERS:
-            text = substitute(base, "Maximum time step factor", str(k))
-            text += "\nsubsection Time integration\n  set Maximum number of steps = %d\nend\n" % steps
-            r = run(gmpm, work, "plate_%g_%s" % (k, p.replace(" ", "_")), text + solver(p))
-            print_run("%g dt_exp (plate), %s" % (k, p), r)
+        for coupling in ["per grain", "contact"]:
+            for p in PRECONDITIONERS:
+                text = substitute(base, "Maximum time step factor", str(k))
+                text += "\nsubsection Time integration\n  set Maximum number of steps = %d\nend\n" % steps
+                name = "plate_%g_%s_%s" % (k, p.replace(" ", "_"), coupling.replace(" ", "_"))
+                r = run(gmpm, work, name, text + solver(p, coupling=coupling))
+                print_run("%g dt_exp, %s, %s" % (k, coupling, p), r)
 
 
 def main():

@@ -30,6 +30,8 @@ import sys
 
 import numpy as np
 
+from prm_text import last_settings_only
+
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GMPM = os.path.join(os.environ.get("GMPM_BUILD_DIR", os.path.join(TOP, "build")), "gmpm")
 OUT = os.path.join(TOP, "output", "textbook_cases")
@@ -51,9 +53,10 @@ def run(name, text):
     os.makedirs(OUT, exist_ok=True)
     prm = os.path.join(OUT, name + ".prm")
     with open(prm, "w") as f:
-        f.write(text + "\nsubsection Output\n  set Directory = %s\n"
-                "  set Write grain statistics = true\n  set Progress interval = 0\nend\n"
-                % os.path.join(OUT, name))
+        f.write(last_settings_only(
+            text + "\nsubsection Output\n  set Directory = %s\n"
+            "  set Write grain statistics = true\n  set Progress interval = 0\nend\n"
+            % os.path.join(OUT, name)))
     subprocess.run([GMPM, prm], check=True, stdout=subprocess.DEVNULL)
     return np.loadtxt(os.path.join(OUT, name, "grain_statistics"), ndmin=2)
 

@@ -318,12 +318,14 @@ wall_impacts(const StatisticsTable &table)
 
 
 /**
- * Whether every step of the statistics @p table ended with ||F|| / F_scale
- * < @p tol (the first row is the initial state).
+ * Whether the statistics @p table has a step and every step ended with
+ * ||F|| / F_scale < @p tol (the first row is the initial state).
  */
 inline bool
 all_steps_converged(const StatisticsTable &table, const double tol)
 {
+  if (table.size() < 2)
+    return false;
   for (unsigned int r = 1; r < table.size(); ++r)
     if (!(table.at(r, "nonlinear_residual") < tol))
       return false;

@@ -46,6 +46,11 @@ public:
     ++evaluations;
     system.residual(x, F, kind);
   }
+  Residual
+  preconditioned_residual() const override
+  {
+    return system.preconditioned_residual();
+  }
   unsigned int
   colour(const unsigned int i) const override
   {

@@ -49,16 +49,18 @@ namespace gmpm
         TimerOutput::Scope t(timer, "implicit solve");
         walls.set_time(time + theta * dt);
         prescribed_motion.set_time(time + theta * dt);
-        residual = std::make_unique<ThetaResidual<dim>>(transfer,
-                                                        contact,
-                                                        walls,
-                                                        prescribed_motion,
-                                                        body_force,
-                                                        grid,
-                                                        grains,
-                                                        dt,
-                                                        theta);
-        x        = residual->initial_guess();
+        residual = std::make_unique<ThetaResidual<dim>>(
+          transfer,
+          contact,
+          walls,
+          prescribed_motion,
+          body_force,
+          grid,
+          grains,
+          dt,
+          theta,
+          parameters.preconditioner_coupling);
+        x = residual->initial_guess();
         if (!preconditioner.valid() ||
             std::abs(dt / preconditioner_dt - 1) > 0.1 ||
             steps_since_probing >= parameters.rebuild_interval ||

@@ -3,6 +3,9 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
+#include <set>
+
 namespace gmpm
 {
   template <int dim>
@@ -15,7 +18,8 @@ namespace gmpm
     const BackgroundGrid<dim>   &grid,
     Grains                      &grains,
     const double                 dt,
-    const double                 theta)
+    const double                 theta,
+    const Coupling               coupling)
     : transfer(transfer)
     , contact(contact)
     , walls(walls)
@@ -25,6 +29,8 @@ namespace gmpm
     , grains(grains)
     , dt(dt)
     , theta(theta)
+    , coupling(coupling)
+    , grain_class(grains.size(), 0)
   {
     for (unsigned int g = 0; g < grains.size(); ++g)
       if (!prescribed_motion.is_driven(g))
@@ -34,6 +40,73 @@ namespace gmpm
             if (m.local_element(i) > 0)
               unknowns.push_back({g, i});
         }
+    if (coupling == Coupling::contact)
+      colour_grains();
+  }
+
+
+  template <int dim>
+  void
+  ThetaResidual<dim>::colour_grains()
+  {
+    if (grains.empty())
+      return;
+    // (grid node, grain) for every node where a grain with unknowns has
+    // mass, owned or ghost; grains listed together at a node are adjacent.
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      if (!prescribed_motion.is_driven(g))
+        {
+          const auto                      &m       = grains[g]->mass();
+          const std::vector<unsigned int> &to_grid = grains[g]->local_to_grid();
+          const unsigned int               n =
+            m.locally_owned_size() + m.get_partitioner()->n_ghost_indices();
+          for (unsigned int i = 0; i < n; i += dim)
+            if (m.local_element(i) > 0)
+              node_grains.emplace_back(to_grid[i] / dim, g);
+        }
+    std::sort(node_grains.begin(), node_grains.end());
+    std::vector<unsigned int> pairs;
+    for (auto begin = node_grains.begin(); begin != node_grains.end();)
+      {
+        auto end = begin;
+        while (end != node_grains.end() && end->first == begin->first)
+          ++end;
+        for (auto a = begin; a != end; ++a)
+          for (auto b = a + 1; b != end; ++b)
+            pairs.insert(pairs.end(), {a->second, b->second});
+        begin = end;
+      }
+    std::vector<std::set<unsigned int>> neighbours(grains.size());
+    for (const auto &received :
+         Utilities::MPI::all_gather(grains[0]->mass().get_mpi_communicator(),
+                                    pairs))
+      for (unsigned int k = 0; k < received.size(); k += 2)
+        {
+          neighbours[received[k]].insert(received[k + 1]);
+          neighbours[received[k + 1]].insert(received[k]);
+        }
+    // Greedy colouring in the order of the grains: the same on every rank.
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        std::set<unsigned int> taken;
+        for (const unsigned int h : neighbours[g])
+          if (h < g)
+            taken.insert(grain_class[h]);
+        unsigned int c = 0;
+        while (taken.count(c) > 0)
+          ++c;
+        grain_class[g]  = c;
+        n_grain_classes = std::max(n_grain_classes, c + 1);
+      }
+  }
+
+
+  template <int dim>
+  solvers::NonlinearSystem::Residual
+  ThetaResidual<dim>::preconditioned_residual() const
+  {
+    return coupling == Coupling::contact ? Residual::linearized :
+                                           Residual::simplified;
   }
 
 
@@ -107,7 +180,9 @@ namespace gmpm
   unsigned int
   ThetaResidual<dim>::colour(const unsigned int j) const
   {
-    return grains[unknowns[j].grain]->dof_colour(unknowns[j].dof);
+    const Unknown &u = unknowns[j];
+    return grains[u.grain]->dof_colour(u.dof) +
+           grid.n_node_colours() * dim * grain_class[u.grain];
   }
 
 
@@ -116,8 +191,8 @@ namespace gmpm
   ThetaResidual<dim>::n_colours() const
   {
     // With the frozen centre-of-mass velocity (114) grains decouple, so
-    // every grain uses the same colours.
-    return grid.n_node_colours() * dim;
+    // every grain uses the same colours; coupled grains take their class's.
+    return grid.n_node_colours() * dim * n_grain_classes;
   }
 
 
@@ -196,6 +271,7 @@ namespace gmpm
       }
     unknown_index.resize(grains.size());
     unknown_colour.resize(grains.size());
+    cells.resize(grains.size());
     cell_dofs.resize(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
@@ -211,8 +287,9 @@ namespace gmpm
             unknown_index[g][i]  = std::int64_t(index[g].local_element(i)) - 1;
             unknown_colour[g][i] = int(colour[g].local_element(i)) - 1;
           }
+        cells[g] = grains[g]->owned_cells();
         cell_dofs[g].clear();
-        for (const unsigned int cell : grains[g]->owned_cells())
+        for (const unsigned int cell : cells[g])
           cell_dofs[g].push_back(grains[g]->cell_dofs(cell));
       }
   }
@@ -231,29 +308,59 @@ namespace gmpm
       column[g].reinit(grains[g]->mass());
     for (unsigned int j = 0; j < unknowns.size(); ++j)
       column[unknowns[j].grain].local_element(unknowns[j].dof) = difference[j];
-    constexpr unsigned int dofs_per_cell = GrainField<dim>::dofs_per_cell;
+    std::vector<std::vector<bool>> done(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
         grains[g]->distribute(column[g]);
-        const std::vector<std::int64_t> &index  = unknown_index[g];
-        const std::vector<int>          &colour = unknown_colour[g];
-        // A row has one column of colour c: the cells around its node find
-        // it once each, so a row is done after the first.
-        std::vector<bool> done(index.size(), false);
-        for (const unsigned int *dofs : cell_dofs[g])
-          {
-            for (unsigned int l = 0; l < dofs_per_cell; ++l)
-              if (colour[dofs[l]] == int(c))
-                for (unsigned int k = 0; k < dofs_per_cell; ++k)
-                  if (index[dofs[k]] >= 0 && !done[dofs[k]])
-                    {
-                      entries.push_back({index[dofs[k]],
-                                         index[dofs[l]],
-                                         column[g].local_element(dofs[k])});
-                      done[dofs[k]] = true;
-                    }
-          }
+        done[g].assign(unknown_index[g].size(), false);
       }
+    // A row has one column of colour c: the cells around its node find
+    // it once each, so a row is done after the first.
+    const auto add = [&](const unsigned int row_grain,
+                         const unsigned int row_dof,
+                         const std::int64_t col) {
+      const std::int64_t row = unknown_index[row_grain][row_dof];
+      if (row < 0 || done[row_grain][row_dof])
+        return;
+      entries.push_back({row, col, column[row_grain].local_element(row_dof)});
+      done[row_grain][row_dof] = true;
+    };
+    constexpr unsigned int dofs_per_cell = GrainField<dim>::dofs_per_cell;
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      for (unsigned int b = 0; b < cells[g].size(); ++b)
+        {
+          const unsigned int *dofs = cell_dofs[g][b];
+          for (unsigned int l = 0; l < dofs_per_cell; ++l)
+            if (unknown_colour[g][dofs[l]] == int(c))
+              for (unsigned int k = 0; k < dofs_per_cell; ++k)
+                {
+                  const std::int64_t col = unknown_index[g][dofs[l]];
+                  add(g, dofs[k], col);
+                  // With contact coupling, the same node and component of
+                  // every other grain that has mass there with g.
+                  if (node_grains.empty() ||
+                      grains[g]->mass().local_element(dofs[k]) <= 0)
+                    continue;
+                  const auto group = std::equal_range(
+                    node_grains.begin(),
+                    node_grains.end(),
+                    std::make_pair(grains[g]->local_to_grid()[dofs[k]] / dim,
+                                   0u),
+                    [](const auto &a, const auto &b) {
+                      return a.first < b.first;
+                    });
+                  if (group.second - group.first < 2)
+                    continue;
+                  for (auto other = group.first; other != group.second; ++other)
+                    if (other->second != g)
+                      {
+                        const unsigned int *other_dofs =
+                          grains[other->second]->cell_dofs(cells[g][b]);
+                        AssertThrow(other_dofs != nullptr, ExcInternalError());
+                        add(other->second, other_dofs[k], col);
+                      }
+                }
+        }
   }
 
 

@@ -77,12 +77,13 @@ namespace gmpm
                           Patterns::Selection("none|weighted Jacobi|"
                                               "algebraic multigrid|geometric "
                                               "multigrid"),
-                          "Right preconditioner of GMRES, Eq. (107): none; "
-                          "weighted Jacobi sweeps (112) on the simplified "
-                          "residual (114) with the diagonal found by probing "
+                          "Right preconditioner of GMRES, Eq. (107), of the "
+                          "residual chosen by Preconditioner coupling: none; "
+                          "weighted Jacobi sweeps (112) on that residual "
+                          "with the diagonal found by probing "
                           "(115); or algebraic multigrid: one smoothed-"
-                          "aggregation V-cycle (Trilinos ML) on the Jacobian "
-                          "of the simplified residual, assembled by the same "
+                          "aggregation V-cycle (Trilinos ML) on its Jacobian, "
+                          "assembled by the same "
                           "probes; or geometric multigrid: one V-cycle on "
                           "that Jacobian with coarse levels of twice the "
                           "spacing, bilinear prolongation P, coarse "
@@ -97,6 +98,22 @@ namespace gmpm
                           "preconditioner, GMRES barely "
                           "reduces the rows of nodes with tiny mass at grain "
                           "edges.");
+        prm.declare_entry(
+          "Preconditioner coupling",
+          "per grain",
+          Patterns::Selection("per grain|contact"),
+          "The operator every preconditioner approximates: per grain, the "
+          "simplified residual (114), which corrects each grain on its own "
+          "with the centre-of-mass velocities of the Newton iterate frozen "
+          "(the paper's; a bonded or touching neighbour then acts on a grain "
+          "like a wall moving at that velocity); or contact, the Newton "
+          "residual linearized on its contact branch, in which grains that "
+          "share a node stay coupled there, so that a stiff grain bonded to "
+          "a soft one is one body to the preconditioner. Contact probes each "
+          "colour class of grains (grains sharing a node get different "
+          "classes) separately: 9 dim residual evaluations in 2D (27 dim in "
+          "3D) times the number of classes, about 2 for two bodies and up to "
+          "7 for a 2D packing.");
         prm.declare_entry("Jacobi sweeps",
                           "2",
                           Patterns::Integer(1),
@@ -181,7 +198,11 @@ namespace gmpm
           {"weighted Jacobi", Preconditioner::weighted_jacobi},
           {"algebraic multigrid", Preconditioner::algebraic_multigrid},
           {"geometric multigrid", Preconditioner::geometric_multigrid}};
-        preconditioner   = preconditioners.at(preconditioner_name);
+        preconditioner = preconditioners.at(preconditioner_name);
+        preconditioner_coupling =
+          prm.get("Preconditioner coupling") == "contact" ?
+            PreconditionerCoupling::contact :
+            PreconditionerCoupling::per_grain;
         multigrid_levels = prm.get_integer("Multigrid levels");
         jacobi_sweeps    = prm.get_integer("Jacobi sweeps");
         jacobi_weight    = prm.get_double("Jacobi weight");

@@ -102,6 +102,11 @@ namespace gmpm
           system.residual(x, F, kind);
           ++evaluations;
         }
+        Kind
+        preconditioned_residual() const override
+        {
+          return system.preconditioned_residual();
+        }
         unsigned int
         colour(const unsigned int i) const override
         {
@@ -329,20 +334,20 @@ namespace gmpm
 
       /**
        * The part of the preconditioners common to all kinds: the base point
-       * x and F~(x) of the simplified residual, set in every Newton
-       * iteration, and the state kept between solves, built when invalid.
+       * x and F~(x) of the preconditioned residual (the simplified one, or
+       * the Newton residual itself with contact coupling), set in every
+       * Newton iteration, and the state kept between solves, built when
+       * invalid.
        */
-      class SimplifiedResidualPreconditioner
-        : public MatrixFreeOperator,
-          public NOX::Epetra::Interface::Preconditioner
+      class ProbedPreconditioner : public MatrixFreeOperator,
+                                   public NOX::Epetra::Interface::Preconditioner
       {
       public:
-        SimplifiedResidualPreconditioner(
-          const Epetra_Map                 &map,
-          Residual                         &residual,
-          const parameters::ImplicitSolver &parameters,
-          const MPI_Comm                    communicator,
-          PreconditionerState::Data        &state)
+        ProbedPreconditioner(const Epetra_Map                 &map,
+                             Residual                         &residual,
+                             const parameters::ImplicitSolver &parameters,
+                             const MPI_Comm                    communicator,
+                             PreconditionerState::Data        &state)
           : MatrixFreeOperator(map, residual, parameters, communicator)
           , state(state)
         {}
@@ -355,12 +360,19 @@ namespace gmpm
           base_x = to_std(x);
           // F at x (normally the cached evaluation at the iterate) fixes
           // what F~ keeps; F~(x) is the base of Eq. (113), needed to build
-          // and, by weighted Jacobi with several sweeps, to apply.
-          residual.residual_at(base_x);
-          if (!state.valid || applies_simplified_residual())
+          // and, by weighted Jacobi with several sweeps, to apply. The
+          // linearized residual at x is F(x) itself.
+          const std::vector<double> &F = residual.residual_at(base_x);
+          const Kind kind = residual.system.preconditioned_residual();
+          if (!state.valid || applies_residual())
             {
-              base_F.resize(base_x.size());
-              residual.evaluate(base_x, base_F, Kind::simplified);
+              if (kind == Kind::linearized)
+                base_F = F;
+              else
+                {
+                  base_F.resize(base_x.size());
+                  residual.evaluate(base_x, base_F, kind);
+                }
             }
           if (!state.valid)
             {
@@ -382,9 +394,9 @@ namespace gmpm
         virtual void
         build() = 0;
 
-        /** Whether ApplyInverse() evaluates the simplified residual. */
+        /** Whether ApplyInverse() evaluates the preconditioned residual. */
         virtual bool
-        applies_simplified_residual() const = 0;
+        applies_residual() const = 0;
 
         std::vector<double>        base_x, base_F;
         PreconditionerState::Data &state;
@@ -392,16 +404,16 @@ namespace gmpm
 
 
       /**
-       * Weighted Jacobi, Eq. (112), on the simplified residual (114):
+       * Weighted Jacobi, Eq. (112), on the preconditioned residual F~
+       * (the simplified residual (114) unless contact coupling is chosen):
        * y^s = y^s-1 + w D^-1 (V - M y^s-1) from y^0 = 0, with M y the
        * finite difference (113) about the Newton iterate and D probed
        * (115).
        */
-      class JacobiPreconditioner : public SimplifiedResidualPreconditioner
+      class JacobiPreconditioner : public ProbedPreconditioner
       {
       public:
-        using SimplifiedResidualPreconditioner::
-          SimplifiedResidualPreconditioner;
+        using ProbedPreconditioner::ProbedPreconditioner;
 
         int
         ApplyInverse(const Epetra_MultiVector &X,
@@ -415,7 +427,11 @@ namespace gmpm
             y[i] = w * V[i] / D[i];
           for (unsigned int s = 1; s < parameters.jacobi_sweeps; ++s)
             {
-              difference(base_x, base_F, y, My, Kind::simplified);
+              difference(base_x,
+                         base_F,
+                         y,
+                         My,
+                         residual.system.preconditioned_residual());
               for (unsigned int i = 0; i < V.size(); ++i)
                 y[i] += w * (V[i] - My[i]) / D[i];
             }
@@ -426,7 +442,7 @@ namespace gmpm
 
       private:
         bool
-        applies_simplified_residual() const override
+        applies_residual() const override
         {
           return parameters.jacobi_sweeps > 1;
         }
@@ -445,15 +461,14 @@ namespace gmpm
 
 
       /**
-       * One multigrid V-cycle on the Jacobian of the simplified residual,
+       * One multigrid V-cycle on the Jacobian of the preconditioned residual,
        * assembled by probing (ProbedJacobian) at the first Newton iterate
        * after the state became invalid.
        */
-      class MultigridPreconditioner : public SimplifiedResidualPreconditioner
+      class MultigridPreconditioner : public ProbedPreconditioner
       {
       public:
-        using SimplifiedResidualPreconditioner::
-          SimplifiedResidualPreconditioner;
+        using ProbedPreconditioner::ProbedPreconditioner;
 
         int
         ApplyInverse(const Epetra_MultiVector &X,
@@ -464,7 +479,7 @@ namespace gmpm
 
       private:
         bool
-        applies_simplified_residual() const override
+        applies_residual() const override
         {
           return false;
         }
@@ -572,7 +587,7 @@ namespace gmpm
         {
           linear.set("Preconditioner", "User Defined");
           linear.set("Preconditioner Reuse Policy", "Rebuild");
-          Teuchos::RCP<SimplifiedResidualPreconditioner> preconditioner;
+          Teuchos::RCP<ProbedPreconditioner> preconditioner;
           if (parameters.preconditioner ==
               parameters::Preconditioner::weighted_jacobi)
             preconditioner = Teuchos::rcp(new JacobiPreconditioner(

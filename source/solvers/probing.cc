@@ -55,7 +55,7 @@ namespace gmpm
             shifted[i] = x[i] + eps * probe[i];
           system.residual(shifted.data(),
                           F.data(),
-                          NonlinearSystem::Residual::simplified);
+                          system.preconditioned_residual());
           for (unsigned int i = 0; i < n; ++i)
             D[i] = (F[i] - F0[i]) / eps;
           use(c, D);

@@ -7,6 +7,7 @@
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/integrators/body_force.h>
 #include <gmpm/integrators/time_integrator.h>
+#include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/solvers/nonlinear_system.h>
 #include <gmpm/transfer/particle_grid_transfer.h>
 
@@ -44,8 +45,14 @@ namespace gmpm
   public:
     using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
 
+    using Coupling = parameters::PreconditionerCoupling;
+
     /**
      * The walls and prescribed motion must be set to time n + theta.
+     * @p coupling chooses the residual the preconditioner approximates:
+     * per grain, the simplified residual (114); contact, the Newton
+     * residual on its branch, with the grains coloured so that grains
+     * sharing a node never share a colour (collective then).
      */
     ThetaResidual(ParticleGridTransfer<dim>   &transfer,
                   GrainContact<dim>           *contact,
@@ -55,7 +62,12 @@ namespace gmpm
                   const BackgroundGrid<dim>   &grid,
                   Grains                      &grains,
                   const double                 dt,
-                  const double                 theta);
+                  const double                 theta,
+                  const Coupling               coupling = Coupling::per_grain);
+
+    /** Simplified per grain, linearized with contact coupling. */
+    Residual
+    preconditioned_residual() const override;
 
     unsigned int
     n_local_unknowns() const override;
@@ -86,10 +98,12 @@ namespace gmpm
     location(const unsigned int i) const override;
 
     /**
-     * The entries couple the DoFs of one footprint cell of one grain: the
-     * simplified residual corrects each grain on its own (Eq. (114)), and
-     * the internal force at node i depends on the velocities of the nodes
-     * of the cells around i only (Eqs. (38)-(41)).
+     * The internal force at node i depends on the velocities of the nodes
+     * of the cells around i only (Eqs. (38)-(41)), so an entry couples two
+     * DoFs of one footprint cell: of one grain when the simplified
+     * residual corrects each grain on its own (Eq. (114)); with contact
+     * coupling also of two grains that both have mass at the row's node,
+     * through the centre-of-mass velocity there (50).
      */
     void
     jacobian_entries(const unsigned int        c,
@@ -151,7 +165,24 @@ namespace gmpm
     Grains                      &grains;
     const double                 dt;
     const double                 theta;
+    const Coupling               coupling;
     std::vector<Unknown>         unknowns;
+    /**
+     * Per grain, its colour class for the probing: 0 for all without
+     * contact coupling; with it, grains that have mass at a common node
+     * get different classes (greedy, in the order of the grains).
+     */
+    std::vector<unsigned int> grain_class;
+    unsigned int              n_grain_classes = 1;
+    /**
+     * With contact coupling, (grid-local node, grain) for each node where
+     * a grain with unknowns has mass, owned or ghost, sorted.
+     */
+    std::vector<std::pair<unsigned int, unsigned int>> node_grains;
+
+    /** Fill grain_class for contact coupling. Collective. */
+    void
+    colour_grains();
     /**
      * For every grain and local DoF (owned, ghost and periodic image), the
      * global index of the unknown it stands for and that unknown's colour
@@ -159,10 +190,13 @@ namespace gmpm
      */
     std::vector<std::vector<std::int64_t>> unknown_index;
     std::vector<std::vector<int>>          unknown_colour;
-    /** Per grain, the DoFs of its locally owned footprint cells. */
+    /** Per grain, its locally owned footprint cells (active cell index)
+     *  and their DoFs. */
+    std::vector<std::vector<unsigned int>>         cells;
     std::vector<std::vector<const unsigned int *>> cell_dofs;
 
-    /** Fill unknown_index, unknown_colour and cell_dofs. Collective. */
+    /** Fill unknown_index, unknown_colour, cells and cell_dofs.
+     *  Collective. */
     void
     number_unknowns();
 

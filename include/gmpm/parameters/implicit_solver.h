@@ -34,6 +34,23 @@ namespace gmpm
       geometric_multigrid
     };
 
+    /** Which operator the preconditioners approximate. */
+    enum class PreconditionerCoupling
+    {
+      /**
+       * The simplified residual (114): contact with the centre-of-mass
+       * velocities of the Newton iterate frozen, each grain corrected on
+       * its own, so that grains decouple (the paper's choice).
+       */
+      per_grain,
+      /**
+       * The Newton residual (105) linearized on its contact branch: grains
+       * that share a node stay coupled there through the centre-of-mass
+       * velocity (50), bonded grains move together.
+       */
+      contact
+    };
+
     /**
      * Subsection "Implicit solver": the theta scheme (38)-(43) and its
      * Jacobian-free Newton-Krylov solution (Sections 5-8.2). Used when
@@ -54,9 +71,10 @@ namespace gmpm
       /** gamma in Eq. (103). */
       double forcing_term;
       /** b in the finite-difference step (102). */
-      double         perturbation;
-      Preconditioner preconditioner;
-      unsigned int   jacobi_sweeps;
+      double                 perturbation;
+      Preconditioner         preconditioner;
+      PreconditionerCoupling preconditioner_coupling;
+      unsigned int           jacobi_sweeps;
       /** w in Eq. (112). */
       double jacobi_weight;
       /** Most levels of the geometric multigrid, the fine one included. */

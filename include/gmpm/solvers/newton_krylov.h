@@ -68,8 +68,10 @@ namespace gmpm
      * finite difference (101)-(102) and at most 'Maximum linear
      * iterations' Krylov vectors; forcing term (103)-(104); optionally
      * right-preconditioned (107) by weighted Jacobi (112)-(115) or by a
-     * multigrid V-cycle on the probed Jacobian of the simplified residual
-     * (ProbedJacobian). Trilinos types stay in the implementation.
+     * multigrid V-cycle on the probed Jacobian (ProbedJacobian) of the
+     * system's preconditioned residual (NonlinearSystem::
+     * preconditioned_residual()). Trilinos types stay in the
+     * implementation.
      */
     class NewtonKrylov
     {

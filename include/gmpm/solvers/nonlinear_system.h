@@ -20,7 +20,7 @@ namespace gmpm
     {
     public:
       /**
-       * One entry of the simplified residual's Jacobian, by global unknown
+       * One entry of the preconditioned residual's Jacobian, by global unknown
        * index: the local unknowns of rank r are numbered after those of
        * ranks 0, ..., r - 1.
        */
@@ -54,6 +54,15 @@ namespace gmpm
       };
 
       /**
+       * The residual the preconditioners approximate, probe and apply
+       * (written F~ below): simplified, or linearized to keep the blocks
+       * coupled where they share a node. colour() and jacobian_entries()
+       * describe its Jacobian.
+       */
+      virtual Residual
+      preconditioned_residual() const = 0;
+
+      /**
        * The uniform grid lattice the unknowns live on (for the geometric
        * multigrid and the rigid-body modes of algebraic multigrid):
        * directions 0, ..., dim - 1; a periodic direction has n_cells nodes
@@ -68,9 +77,10 @@ namespace gmpm
       };
 
       /**
-       * Where a local unknown lives: its block (unknowns of different
-       * blocks never share a row of the simplified residual's Jacobian:
-       * the grains), the lattice index of its node and its velocity
+       * Where a local unknown lives: its block (the grain: the unit of
+       * coarsening of the geometric multigrid; with the simplified
+       * residual, unknowns of different blocks never share a row of its
+       * Jacobian), the lattice index of its node and its velocity
        * component.
        */
       struct Location
@@ -94,7 +104,8 @@ namespace gmpm
 
       /**
        * Probing colour of local unknown @p i: two unknowns of one colour
-       * never enter the same row of the simplified residual's Jacobian.
+       * never enter the same row of the Jacobian of
+       * preconditioned_residual().
        */
       virtual unsigned int
       colour(const unsigned int i) const = 0;
@@ -124,8 +135,8 @@ namespace gmpm
       location(const unsigned int i) const = 0;
 
       /**
-       * Append to @p entries the Jacobian entries of the simplified
-       * residual in the columns of colour @p c, read from @p difference:
+       * Append to @p entries the Jacobian entries of
+       * preconditioned_residual() in the columns of colour @p c, read from @p difference:
        * (F~(x + eps e_c) - F~(x)) / eps on the local unknowns, with e_c the
        * sum of the unit vectors of colour c. Since no two unknowns of one
        * colour share a row, entry i of the difference is J~_ij of the one
@@ -154,12 +165,12 @@ namespace gmpm
                            const MPI_Comm             communicator);
 
     /**
-     * Probing of the simplified residual's Jacobian at @p x, Eq. (115):
-     * for each colour c, one simplified evaluation at x + eps e_c, with e_c
-     * the sum of the unit vectors of colour c and eps from
+     * Probing of the Jacobian of the preconditioned residual F~ at @p x,
+     * Eq. (115): for each colour c, one evaluation of F~ at x + eps e_c,
+     * with e_c the sum of the unit vectors of colour c and eps from
      * finite_difference_step(), and @p use(c, D) with D = (F~(x + eps e_c)
-     * - @p F0) / eps on the local unknowns. @p F0 is the simplified
-     * residual at @p x, after a newton evaluation at @p x. Collective.
+     * - @p F0) / eps on the local unknowns. @p F0 is F~ at @p x, after a
+     * newton evaluation at @p x. Collective.
      */
     void
     for_each_probe(NonlinearSystem           &system,
@@ -173,9 +184,9 @@ namespace gmpm
 
 
     /**
-     * Diagonal of the Jacobian of the simplified residual at @p x by
-     * probing, Eq. (115): one residual evaluation per colour with the unit
-     * vectors of that colour summed. @p F0 is the simplified residual at
+     * Diagonal of the Jacobian of the preconditioned residual F~ at @p x
+     * by probing, Eq. (115): one residual evaluation per colour with the
+     * unit vectors of that colour summed. @p F0 is F~ at
      * @p x, after a newton evaluation at @p x. Entries that come out
      * non-positive or non-finite take fallback_diagonal(). Collective.
      */

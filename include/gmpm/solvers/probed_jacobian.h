@@ -17,7 +17,8 @@ namespace gmpm
   namespace solvers
   {
     /**
-     * The Jacobian J~ of the simplified residual (114), assembled by
+     * The Jacobian J~ of the preconditioned residual (the simplified one
+     * (114), or the Newton residual linearized on its branch), assembled by
      * probing with the colours of the system: the n_colours() evaluations
      * that give the weighted Jacobi diagonal (115) give every entry, since
      * two unknowns of one colour never share a row. Rows are distributed as
@@ -29,7 +30,7 @@ namespace gmpm
     {
     public:
       /**
-       * Probe at @p x; @p F0 is the simplified residual at @p x, after a
+       * Probe at @p x; @p F0 is the preconditioned residual at @p x, after a
        * newton evaluation at @p x; @p b and @p v_char as in
        * finite_difference_step(). Collective.
        */

@@ -1,0 +1,204 @@
+// 'Preconditioner coupling = contact' in whole implicit runs, geometric
+// multigrid, against the per-grain operator (114) on the same steps:
+//
+// - a soft block (E = 10 MPa) under a bonded plate 1000 x stiffer on a
+//   sticking floor under gravity (48 x 48 cells), 6 steps at 400 dt_exp
+//   of the plate: with contact coupling every step converges with no
+//   halving at 4.7 GMRES iterations per Newton iteration (bound 5; 3.0
+//   on the 120 x 120 grid of benchmarks/stiff_plate.prm); per
+//   grain, the bond is missing from the preconditioner, GMRES runs to its
+//   cap of 10 and dt is halved (measured 7 times);
+// - two blocks meeting across a periodic side with friction, 20 steps of
+//   10 dt_exp: the coupled operator needs fewer GMRES iterations per
+//   Newton iteration than the per-grain one (measured 5.3 against 8.05).
+//
+// The counts are printed, so that the run on two ranks is compared with
+// the one on one rank.
+
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/simulator.h>
+
+#include "scenes.h"
+#include "statistics_table.h"
+#include "tests.h"
+
+const std::string bonded_plate = R"(
+subsection Geometry
+  set Upper corner    = 1.2, 1.2
+  set Number of cells = 48, 48
+end
+subsection Materials
+  set Number of materials = 2
+  subsection Material 1
+    set Name              = block
+    set Density           = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus   = 10e6
+    set Poisson's ratio   = 0.3
+  end
+  subsection Material 2
+    set Name              = plate
+    set Density           = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus   = 10e9
+    set Poisson's ratio   = 0.3
+  end
+end
+subsection Grains
+  set Number of grains = 2
+  set Points per cell  = 2
+  subsection Grain 1
+    set Shape        = box
+    set Lower corner = 0.1, 0
+    set Upper corner = 1.1, 1
+    set Material     = block
+  end
+  subsection Grain 2
+    set Shape        = box
+    set Lower corner = 0.1, 1
+    set Upper corner = 1.1, 1.1
+    set Material     = plate
+  end
+end
+subsection Contact
+  set Bond strength = 1e12
+end
+subsection Time integration
+  set Maximum number of steps = 6
+  set Gravity = 0, -10
+end
+subsection Implicit solver
+  set Characteristic velocity  = 0.1
+  set Maximum time step factor = 400
+  set Maximum halvings         = 10
+end
+subsection Boundary
+  set Bottom = wall
+  set Wall friction coefficient = 10
+end
+)";
+
+const std::string periodic_blocks = R"(
+subsection Geometry
+  set Upper corner    = 1.0, 1.1
+  set Number of cells = 32, 35
+end
+)" + elastic_material("block", "10e6") +
+                                    R"(
+subsection Grains
+  set Number of grains = 2
+  set Points per cell  = 2
+  subsection Grain 1
+    set Shape        = box
+    set Lower corner = 0, 0
+    set Upper corner = 0.5, 0.5
+    set Material     = block
+    set Velocity     = 0.5, 0
+  end
+  subsection Grain 2
+    set Shape        = box
+    set Lower corner = 0.5, 0
+    set Upper corner = 1, 0.3
+    set Material     = block
+    set Velocity     = -0.5, 0
+  end
+end
+subsection Time integration
+  set Maximum number of steps = 20
+  set Gravity = 0, -10
+end
+subsection Implicit solver
+  set Characteristic velocity  = 0.5
+  set Maximum time step factor = 10
+end
+subsection Contact
+  set Friction coefficient = 0.3
+end
+subsection Boundary
+  set Bottom = wall
+  set Left   = periodic
+  set Right  = periodic
+  set Wall friction coefficient = 0.5
+end
+)";
+
+
+struct Counts
+{
+  double       krylov_per_newton;
+  unsigned int halvings;
+  bool         converged;
+};
+
+
+Counts
+run(const std::string &scene,
+    const std::string &coupling,
+    const std::string &name)
+{
+  write_file(name + ".prm",
+             scene + R"(
+set Dimension = 2
+subsection Time integration
+  set Integrator = implicit
+  set End time   = 10
+end
+subsection Implicit solver
+  set Maximum linear iterations = 10
+  set Preconditioner            = geometric multigrid
+  set Preconditioner coupling   = )" +
+               coupling + "\nend\n" + output_section(name));
+  gmpm::parameters::RunParameters<2> prm;
+  prm.read(name + ".prm");
+  gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
+  simulator.initialize();
+  while (simulator.advance())
+    ;
+  const gmpm::RunSummary summary = simulator.finish();
+  const StatisticsTable  statistics(name + "/statistics");
+  return {double(summary.linear_iterations) / summary.newton_iterations,
+          summary.halvings,
+          all_steps_converged(statistics, 1e-6)};
+}
+
+
+void
+print(const std::string &label, const Counts &c)
+{
+  deallog << label << ": GMRES/Newton " << std::fixed << std::setprecision(2)
+          << c.krylov_per_newton << ", halvings " << c.halvings
+          << std::defaultfloat << std::setprecision(6) << std::endl;
+}
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit   log(argc, argv);
+  const Counts plate_grain =
+    run(bonded_plate, "per grain", "implicit_multigrid_03_plate_grain");
+  const Counts plate_contact =
+    run(bonded_plate, "contact", "implicit_multigrid_03_plate_contact");
+  print("bonded plate, per grain", plate_grain);
+  print("bonded plate, contact", plate_contact);
+  deallog << "bonded plate, contact: every step converged, no halving, "
+             "GMRES/Newton <= 5: "
+          << check(plate_contact.converged && plate_contact.halvings == 0 &&
+                   plate_contact.krylov_per_newton <= 5)
+          << std::endl;
+  deallog << "bonded plate, per grain: dt halved: "
+          << check(plate_grain.halvings > 0) << std::endl;
+
+  const Counts blocks_grain =
+    run(periodic_blocks, "per grain", "implicit_multigrid_03_blocks_grain");
+  const Counts blocks_contact =
+    run(periodic_blocks, "contact", "implicit_multigrid_03_blocks_contact");
+  print("periodic blocks, per grain", blocks_grain);
+  print("periodic blocks, contact", blocks_contact);
+  deallog << "periodic blocks: both converged, contact needs fewer GMRES "
+             "iterations per Newton iteration: "
+          << check(blocks_grain.converged && blocks_contact.converged &&
+                   blocks_contact.krylov_per_newton <
+                     blocks_grain.krylov_per_newton)
+          << std::endl;
+}

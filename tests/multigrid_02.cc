@@ -1,0 +1,285 @@
+// The preconditioned operator with contact coupling ('Preconditioner
+// coupling = contact'), on a soft block (E = 10 MPa) under a bonded plate
+// 1000 x stiffer, resting on a sticking wall under gravity, at 100 dt_exp
+// of the plate (48^2 cells):
+//
+// - the two grains share a node, so they get different colour classes and
+//   the probing takes twice the colours of the per-grain operator;
+// - the Jacobian assembled by probing the linearized Newton residual
+//   equals the matrix-free J r of GMRES, (F(x + eps r) - F(x)) / eps on
+//   the branch of x, to the finite-difference truncation (bound 1e-5);
+//   the per-grain Jacobian of the simplified residual (114) misses the
+//   bond and differs from it by 20 % (bound 10 %);
+// - as a stand-alone solver of J y = b, the geometric multigrid V-cycle
+//   built on the coupled Jacobian reduces the residual by a factor below
+//   0.3 per cycle (measured 0.25); built on the per-grain Jacobian it
+//   diverges (factor 140, bound 10).
+
+#include <gmpm/contact/grain_contact.h>
+#include <gmpm/contact/prescribed_motion.h>
+#include <gmpm/contact/walls.h>
+#include <gmpm/fields/grain_field.h>
+#include <gmpm/fields/grid_nodes.h>
+#include <gmpm/grid/background_grid.h>
+#include <gmpm/integrators/theta_residual.h>
+#include <gmpm/materials/material_model.h>
+#include <gmpm/parameters/run_parameters.h>
+#include <gmpm/particles/material_points.h>
+#include <gmpm/solvers/multigrid.h>
+#include <gmpm/solvers/probed_jacobian.h>
+#include <gmpm/transfer/particle_grid_transfer.h>
+
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Map.h>
+#include <Epetra_Operator.h>
+#include <Epetra_Vector.h>
+
+#include "tests.h"
+
+using gmpm::solvers::NonlinearSystem;
+using Coupling    = gmpm::parameters::PreconditionerCoupling;
+constexpr int dim = 2;
+
+double
+norm(const std::vector<double> &v)
+{
+  double s = 0;
+  for (const double a : v)
+    s += a * a;
+  return std::sqrt(Utilities::MPI::sum(s, MPI_COMM_WORLD));
+}
+
+
+/** The block and plate, their residuals and Jacobians at the predictor. */
+struct BondedPlate
+{
+  BondedPlate()
+  {
+    const std::string name = "multigrid_02.prm";
+    write_file(name, R"(
+subsection Geometry
+  set Upper corner = 1.2, 1.2
+  set Number of cells = 48, 48
+end
+subsection Materials
+  set Number of materials = 2
+  subsection Material 1
+    set Name = block
+    set Density = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.3
+  end
+  subsection Material 2
+    set Name = plate
+    set Density = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus = 10e9
+    set Poisson's ratio = 0.3
+  end
+end
+subsection Grains
+  set Number of grains = 2
+  set Points per cell = 2
+  subsection Grain 1
+    set Shape = box
+    set Lower corner = 0.1, 0
+    set Upper corner = 1.1, 1
+    set Material = block
+  end
+  subsection Grain 2
+    set Shape = box
+    set Lower corner = 0.1, 1
+    set Upper corner = 1.1, 1.1
+    set Material = plate
+  end
+end
+subsection Contact
+  set Bond strength = 1e12
+end
+subsection Time integration
+  set Gravity = 0, -10
+end
+subsection Boundary
+  set Bottom = wall
+  set Wall friction coefficient = 10
+end
+)");
+    prm.read(name);
+    grid = std::make_unique<gmpm::BackgroundGrid<dim>>(
+      prm.geometry, MPI_COMM_WORLD, prm.boundary.periodic_directions());
+    grid_nodes = std::make_unique<gmpm::GridNodes<dim>>(*grid);
+    materials  = gmpm::create_material_models<dim>(prm.materials);
+    points     = std::make_unique<gmpm::MaterialPoints<dim>>(
+      *grid, gmpm::n_state_variables(materials));
+    points->seed(prm.grains, prm.materials, prm.grain_material);
+    for (unsigned int g = 0; g < 2; ++g)
+      grains.push_back(std::make_unique<gmpm::GrainField<dim>>(
+        *grid, *grid_nodes, prm.boundary, true));
+    transfer = std::make_unique<gmpm::ParticleGridTransfer<dim>>(
+      *grid, *grid_nodes, *points, materials, prm.grain_material);
+    prescribed = std::make_unique<gmpm::PrescribedMotion<dim>>(prm.grains);
+    contact    = std::make_unique<gmpm::GrainContact<dim>>(*grid_nodes,
+                                                        prm.contact,
+                                                        prm.grain_material,
+                                                        *prescribed);
+    walls      = std::make_unique<gmpm::Walls<dim>>(prm.boundary);
+    transfer->locate(grains);
+    transfer->particles_to_grid(
+      grains, gmpm::ParticleGridTransfer<dim>::ContactFields::normals);
+    dt = 100 * 0.25 * grid->cell_size()[0] / materials[1]->wave_speed();
+    for (const Coupling coupling : {Coupling::per_grain, Coupling::contact})
+      residual.push_back(std::make_unique<gmpm::ThetaResidual<dim>>(
+        *transfer,
+        contact.get(),
+        *walls,
+        *prescribed,
+        gmpm::BodyForce<dim>(prm.time),
+        *grid,
+        grains,
+        dt,
+        0.5,
+        coupling));
+    x = residual[0]->initial_guess();
+    F.resize(x.size());
+    for (unsigned int c = 0; c < 2; ++c)
+      {
+        std::vector<double> F0(x.size());
+        residual[c]->residual(x.data(),
+                              F.data(),
+                              NonlinearSystem::Residual::newton);
+        residual[c]->residual(x.data(),
+                              F0.data(),
+                              residual[c]->preconditioned_residual());
+        jacobian.push_back(std::make_unique<gmpm::solvers::ProbedJacobian>(
+          *residual[c],
+          x,
+          F0,
+          prm.implicit_solver.perturbation,
+          prm.implicit_solver.characteristic_velocity,
+          MPI_COMM_WORLD));
+      }
+  }
+
+  /** J r of GMRES: the linearized Newton residual's difference quotient. */
+  std::vector<double>
+  matrix_free(const std::vector<double> &r)
+  {
+    const double eps = gmpm::solvers::finite_difference_step(
+      x,
+      r,
+      prm.implicit_solver.perturbation,
+      prm.implicit_solver.characteristic_velocity,
+      MPI_COMM_WORLD);
+    std::vector<double> shifted(x.size()), Fr(x.size()), Jr(x.size());
+    for (unsigned int i = 0; i < x.size(); ++i)
+      shifted[i] = x[i] + eps * r[i];
+    residual[1]->residual(shifted.data(),
+                          Fr.data(),
+                          NonlinearSystem::Residual::linearized);
+    for (unsigned int i = 0; i < x.size(); ++i)
+      Jr[i] = (Fr[i] - F[i]) / eps;
+    return Jr;
+  }
+
+  /** A vector that depends on the global index only. */
+  std::vector<double>
+  pseudo_random(const unsigned int seed) const
+  {
+    const int           first = jacobian[0]->matrix().RowMap().MinMyGID();
+    std::vector<double> r(x.size());
+    for (unsigned int i = 0; i < r.size(); ++i)
+      r[i] = std::sin(1.7 * (i + first) + seed) * std::cos(0.3 * (i + first));
+    return r;
+  }
+
+  gmpm::parameters::RunParameters<dim>                        prm;
+  std::unique_ptr<gmpm::BackgroundGrid<dim>>                  grid;
+  std::unique_ptr<gmpm::GridNodes<dim>>                       grid_nodes;
+  std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>>      materials;
+  std::unique_ptr<gmpm::MaterialPoints<dim>>                  points;
+  std::vector<std::unique_ptr<gmpm::GrainField<dim>>>         grains;
+  std::unique_ptr<gmpm::ParticleGridTransfer<dim>>            transfer;
+  std::unique_ptr<gmpm::PrescribedMotion<dim>>                prescribed;
+  std::unique_ptr<gmpm::GrainContact<dim>>                    contact;
+  std::unique_ptr<gmpm::Walls<dim>>                           walls;
+  double                                                      dt = 0;
+  std::vector<std::unique_ptr<gmpm::ThetaResidual<dim>>>      residual;
+  std::vector<double>                                         x, F;
+  std::vector<std::unique_ptr<gmpm::solvers::ProbedJacobian>> jacobian;
+};
+
+
+/** Residual reduction per cycle of y += V (b - A y), 10 cycles. */
+double
+convergence_factor(const BondedPlate                   &scene,
+                   const gmpm::solvers::ProbedJacobian &A,
+                   const Epetra_Operator               &V)
+{
+  const unsigned int  n = scene.x.size();
+  std::vector<double> b = scene.pseudo_random(3), y(n, 0.), r = b, Ay, z(n);
+  const double        r0 = norm(r);
+  for (unsigned int k = 0; k < 10; ++k)
+    {
+      Epetra_Vector R(View, A.matrix().RowMap(), r.data());
+      Epetra_Vector Z(View, A.matrix().RowMap(), z.data());
+      V.ApplyInverse(R, Z);
+      for (unsigned int i = 0; i < n; ++i)
+        y[i] += z[i];
+      A.vmult(y, Ay);
+      for (unsigned int i = 0; i < n; ++i)
+        r[i] = b[i] - Ay[i];
+    }
+  return std::pow(norm(r) / r0, 0.1);
+}
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit  log(argc, argv);
+  BondedPlate scene;
+  const auto &per_grain = *scene.residual[0];
+  const auto &coupled   = *scene.residual[1];
+  deallog << "unknowns: "
+          << Utilities::MPI::sum<unsigned int>(scene.x.size(), MPI_COMM_WORLD)
+          << ", colours per grain / contact: " << per_grain.n_colours() << " / "
+          << coupled.n_colours() << std::endl;
+  deallog << "contact coupling probes twice the colours: "
+          << check(coupled.n_colours() == 2 * per_grain.n_colours())
+          << std::endl;
+  deallog << "stored entries per grain / contact: "
+          << scene.jacobian[0]->n_nonzeros() << " / "
+          << scene.jacobian[1]->n_nonzeros() << std::endl;
+
+  const std::vector<double> r           = scene.pseudo_random(1);
+  const std::vector<double> matrix_free = scene.matrix_free(r);
+  for (unsigned int c = 0; c < 2; ++c)
+    {
+      std::vector<double> Jr, difference(r.size());
+      scene.jacobian[c]->vmult(r, Jr);
+      for (unsigned int i = 0; i < r.size(); ++i)
+        difference[i] = Jr[i] - matrix_free[i];
+      const double relative = norm(difference) / norm(matrix_free);
+      deallog << (c == 0 ? "per grain" : "contact")
+              << ": ||J r - (F(x + eps r) - F(x)) / eps|| / ||J r|| "
+              << (c == 0 ? "> 0.1: " : "< 1e-5: ")
+              << check(c == 0 ? relative > 0.1 : relative < 1e-5) << " ("
+              << std::setprecision(2) << relative << ")" << std::setprecision(6)
+              << std::endl;
+    }
+
+  for (unsigned int c = 0; c < 2; ++c)
+    {
+      const auto   V = gmpm::solvers::geometric_multigrid(*scene.jacobian[c],
+                                                        *scene.residual[c],
+                                                        10);
+      const double factor = convergence_factor(scene, *scene.jacobian[1], *V);
+      deallog << "V-cycle of the "
+              << (c == 0 ? "per-grain Jacobian on J: factor > 10: " :
+                           "coupled Jacobian on J: factor < 0.3: ")
+              << check(c == 0 ? factor > 10 : factor < 0.3) << " ("
+              << std::setprecision(2) << factor << ")" << std::setprecision(6)
+              << std::endl;
+    }
+}
