@@ -4,7 +4,7 @@
 # Only installs packages that are missing.
 set -euo pipefail
 
-packages=(libdeal.ii-dev numdiff cmake g++ make ccache python3)
+packages=(libdeal.ii-dev numdiff cmake g++ make ccache python3 python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

@@ -50,49 +50,6 @@ subsection Boundary
 end
 )";
 
-const std::string periodic_2d = R"(
-set Dimension = 2
-subsection Geometry
-  set Upper corner    = 1.0, 1.1
-  set Number of cells = 32, 35
-end
-subsection Grains
-  set Number of grains = 2
-  set Points per cell  = 2
-  subsection Grain 1
-    set Shape        = box
-    set Lower corner = 0, 0
-    set Upper corner = 0.5, 0.5
-    set Material     = block
-    set Velocity     = 0.5, 0
-  end
-  subsection Grain 2
-    set Shape        = box
-    set Lower corner = 0.5, 0
-    set Upper corner = 1, 0.3
-    set Material     = block
-    set Velocity     = -0.5, 0
-  end
-end
-subsection Time integration
-  set Maximum number of steps = 20
-  set Gravity = 0, -10
-end
-subsection Implicit solver
-  set Maximum time step factor = 10
-end
-subsection Contact
-  set Friction coefficient = 0.3
-end
-subsection Boundary
-  set Bottom = wall
-  set Left   = periodic
-  set Right  = periodic
-  set Wall friction coefficient = 0.5
-end
-)";
-
-
 template <int dim>
 double
 krylov_per_newton(const std::string &scene,
@@ -152,5 +109,5 @@ main(int argc, char **argv)
 {
   MPILogInit log(argc, argv);
   compare<3>("3D block", block_3d);
-  compare<2>("2D periodic contact", periodic_2d);
+  compare<2>("2D periodic contact", periodic_blocks_scene());
 }

@@ -10,7 +10,7 @@
 //   cap of 10 and dt is halved (measured 7 times);
 // - two blocks meeting across a periodic side with friction, 20 steps of
 //   10 dt_exp: the coupled operator needs fewer GMRES iterations per
-//   Newton iteration than the per-grain one (measured 5.3 against 8.05).
+//   Newton iteration than the per-grain one (measured 4.3 against 7.6).
 //
 // The counts are printed, so that the run on two ranks is compared with
 // the one on one rank.
@@ -22,103 +22,21 @@
 #include "statistics_table.h"
 #include "tests.h"
 
-const std::string bonded_plate = R"(
-subsection Geometry
-  set Upper corner    = 1.2, 1.2
-  set Number of cells = 48, 48
-end
-subsection Materials
-  set Number of materials = 2
-  subsection Material 1
-    set Name              = block
-    set Density           = 1000
-    set Elastic constants = Young and Poisson
-    set Young's modulus   = 10e6
-    set Poisson's ratio   = 0.3
-  end
-  subsection Material 2
-    set Name              = plate
-    set Density           = 1000
-    set Elastic constants = Young and Poisson
-    set Young's modulus   = 10e9
-    set Poisson's ratio   = 0.3
-  end
-end
-subsection Grains
-  set Number of grains = 2
-  set Points per cell  = 2
-  subsection Grain 1
-    set Shape        = box
-    set Lower corner = 0.1, 0
-    set Upper corner = 1.1, 1
-    set Material     = block
-  end
-  subsection Grain 2
-    set Shape        = box
-    set Lower corner = 0.1, 1
-    set Upper corner = 1.1, 1.1
-    set Material     = plate
-  end
-end
-subsection Contact
-  set Bond strength = 1e12
-end
+const std::string bonded_plate = bonded_plate_scene(48) + R"(
 subsection Time integration
   set Maximum number of steps = 6
-  set Gravity = 0, -10
 end
 subsection Implicit solver
   set Characteristic velocity  = 0.1
   set Maximum time step factor = 400
   set Maximum halvings         = 10
 end
-subsection Boundary
-  set Bottom = wall
-  set Wall friction coefficient = 10
-end
 )";
 
-const std::string periodic_blocks = R"(
-subsection Geometry
-  set Upper corner    = 1.0, 1.1
-  set Number of cells = 32, 35
-end
-)" + elastic_material("block", "10e6") +
-                                    R"(
-subsection Grains
-  set Number of grains = 2
-  set Points per cell  = 2
-  subsection Grain 1
-    set Shape        = box
-    set Lower corner = 0, 0
-    set Upper corner = 0.5, 0.5
-    set Material     = block
-    set Velocity     = 0.5, 0
-  end
-  subsection Grain 2
-    set Shape        = box
-    set Lower corner = 0.5, 0
-    set Upper corner = 1, 0.3
-    set Material     = block
-    set Velocity     = -0.5, 0
-  end
-end
-subsection Time integration
-  set Maximum number of steps = 20
-  set Gravity = 0, -10
-end
+const std::string periodic_blocks =
+  periodic_blocks_scene() + elastic_material("block", "10e6") + R"(
 subsection Implicit solver
-  set Characteristic velocity  = 0.5
-  set Maximum time step factor = 10
-end
-subsection Contact
-  set Friction coefficient = 0.3
-end
-subsection Boundary
-  set Bottom = wall
-  set Left   = periodic
-  set Right  = periodic
-  set Wall friction coefficient = 0.5
+  set Characteristic velocity = 0.5
 end
 )";
 
@@ -138,7 +56,6 @@ run(const std::string &scene,
 {
   write_file(name + ".prm",
              scene + R"(
-set Dimension = 2
 subsection Time integration
   set Integrator = implicit
   set End time   = 10

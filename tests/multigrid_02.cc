@@ -13,7 +13,13 @@
 // - as a stand-alone solver of J y = b, the geometric multigrid V-cycle
 //   built on the coupled Jacobian reduces the residual by a factor below
 //   0.3 per cycle (measured 0.25); built on the per-grain Jacobian it
-//   diverges (factor 140, bound 10).
+//   diverges (factor 140, bound 10);
+// - on two blocks touching directly and across a periodic side, with
+//   friction (10 dt_exp), the coupled Jacobian equals J r of GMRES to the
+//   finite-difference truncation too (bound 1e-5; 32 periodic cells, 5
+//   node colours along x: with 3, nodes 30 and 0 shared the colour and
+//   the row of node 31, and the error was 8 %): the coupling through the
+//   periodic images of the nodes.
 
 #include <gmpm/contact/grain_contact.h>
 #include <gmpm/contact/prescribed_motion.h>
@@ -34,6 +40,7 @@
 #include <Epetra_Operator.h>
 #include <Epetra_Vector.h>
 
+#include "scenes.h"
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
@@ -50,61 +57,17 @@ norm(const std::vector<double> &v)
 }
 
 
-/** The block and plate, their residuals and Jacobians at the predictor. */
-struct BondedPlate
+/**
+ * A two-grain scene @p text at dt = @p factor 0.25 dx / c of its stiffest
+ * material; its residuals (per grain, contact) and probed Jacobians at the
+ * predictor.
+ */
+struct TwoGrains
 {
-  BondedPlate()
+  TwoGrains(const std::string &text, const double factor)
   {
     const std::string name = "multigrid_02.prm";
-    write_file(name, R"(
-subsection Geometry
-  set Upper corner = 1.2, 1.2
-  set Number of cells = 48, 48
-end
-subsection Materials
-  set Number of materials = 2
-  subsection Material 1
-    set Name = block
-    set Density = 1000
-    set Elastic constants = Young and Poisson
-    set Young's modulus = 10e6
-    set Poisson's ratio = 0.3
-  end
-  subsection Material 2
-    set Name = plate
-    set Density = 1000
-    set Elastic constants = Young and Poisson
-    set Young's modulus = 10e9
-    set Poisson's ratio = 0.3
-  end
-end
-subsection Grains
-  set Number of grains = 2
-  set Points per cell = 2
-  subsection Grain 1
-    set Shape = box
-    set Lower corner = 0.1, 0
-    set Upper corner = 1.1, 1
-    set Material = block
-  end
-  subsection Grain 2
-    set Shape = box
-    set Lower corner = 0.1, 1
-    set Upper corner = 1.1, 1.1
-    set Material = plate
-  end
-end
-subsection Contact
-  set Bond strength = 1e12
-end
-subsection Time integration
-  set Gravity = 0, -10
-end
-subsection Boundary
-  set Bottom = wall
-  set Wall friction coefficient = 10
-end
-)");
+    write_file(name, text);
     prm.read(name);
     grid = std::make_unique<gmpm::BackgroundGrid<dim>>(
       prm.geometry, MPI_COMM_WORLD, prm.boundary.periodic_directions());
@@ -127,7 +90,10 @@ end
     transfer->locate(grains);
     transfer->particles_to_grid(
       grains, gmpm::ParticleGridTransfer<dim>::ContactFields::normals);
-    dt = 100 * 0.25 * grid->cell_size()[0] / materials[1]->wave_speed();
+    double wave_speed = 0;
+    for (const auto &material : materials)
+      wave_speed = std::max(wave_speed, material->wave_speed());
+    dt = factor * 0.25 * grid->cell_size()[0] / wave_speed;
     for (const Coupling coupling : {Coupling::per_grain, Coupling::contact})
       residual.push_back(std::make_unique<gmpm::ThetaResidual<dim>>(
         *transfer,
@@ -212,7 +178,7 @@ end
 
 /** Residual reduction per cycle of y += V (b - A y), 10 cycles. */
 double
-convergence_factor(const BondedPlate                   &scene,
+convergence_factor(const TwoGrains                     &scene,
                    const gmpm::solvers::ProbedJacobian &A,
                    const Epetra_Operator               &V)
 {
@@ -238,7 +204,7 @@ int
 main(int argc, char **argv)
 {
   MPILogInit  log(argc, argv);
-  BondedPlate scene;
+  TwoGrains   scene(bonded_plate_scene(48), 100);
   const auto &per_grain = *scene.residual[0];
   const auto &coupled   = *scene.residual[1];
   deallog << "unknowns: "
@@ -282,4 +248,21 @@ main(int argc, char **argv)
               << std::setprecision(2) << factor << ")" << std::setprecision(6)
               << std::endl;
     }
+
+  // Two blocks in contact both directly and across a periodic side, with
+  // friction, at 10 dt_exp: the coupling through periodic images.
+  TwoGrains blocks(periodic_blocks_scene() + elastic_material("block", "10e6"),
+                   10);
+  std::vector<double>       Jr, difference(blocks.x.size());
+  const std::vector<double> q        = blocks.pseudo_random(2);
+  const std::vector<double> expected = blocks.matrix_free(q);
+  blocks.jacobian[1]->vmult(q, Jr);
+  for (unsigned int i = 0; i < q.size(); ++i)
+    difference[i] = Jr[i] - expected[i];
+  const double relative = norm(difference) / norm(expected);
+  deallog << "periodic blocks: colours " << blocks.residual[1]->n_colours()
+          << ", contact: ||J r - (F(x + eps r) - F(x)) / eps|| / ||J r|| < "
+             "1e-5: "
+          << check(relative < 1e-5) << " (" << std::setprecision(2) << relative
+          << ")" << std::setprecision(6) << std::endl;
 }

@@ -318,6 +318,122 @@ wall_impacts(const StatisticsTable &table)
 
 
 /**
+ * A soft block (E = 10 MPa, 1 m x 1 m) under a plate 1000 x stiffer (1 m x
+ * 0.1 m) bonded to it by a bond that never breaks, on a sticking floor
+ * under gravity, in a 1.2 m x 1.2 m domain of @p n x @p n cells: the
+ * stiffness contrast of benchmarks/stiff_plate.prm.
+ */
+inline std::string
+bonded_plate_scene(const unsigned int n)
+{
+  return R"(
+set Dimension = 2
+subsection Geometry
+  set Upper corner    = 1.2, 1.2
+  set Number of cells = )" +
+         std::to_string(n) + ", " + std::to_string(n) + R"(
+end
+subsection Materials
+  set Number of materials = 2
+  subsection Material 1
+    set Name              = block
+    set Density           = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus   = 10e6
+    set Poisson's ratio   = 0.3
+  end
+  subsection Material 2
+    set Name              = plate
+    set Density           = 1000
+    set Elastic constants = Young and Poisson
+    set Young's modulus   = 10e9
+    set Poisson's ratio   = 0.3
+  end
+end
+subsection Grains
+  set Number of grains = 2
+  set Points per cell  = 2
+  subsection Grain 1
+    set Shape        = box
+    set Lower corner = 0.1, 0
+    set Upper corner = 1.1, 1
+    set Material     = block
+  end
+  subsection Grain 2
+    set Shape        = box
+    set Lower corner = 0.1, 1
+    set Upper corner = 1.1, 1.1
+    set Material     = plate
+  end
+end
+subsection Contact
+  set Bond strength = 1e12
+end
+subsection Time integration
+  set Gravity = 0, -10
+end
+subsection Boundary
+  set Bottom = wall
+  set Wall friction coefficient = 10
+end
+)";
+}
+
+
+/**
+ * Two elastic blocks (material "block", not included) of 2D moving towards
+ * each other at 0.5 m/s across a periodic side, with friction 0.3 between
+ * them and 0.5 on the floor, under gravity; 20 implicit steps of at most
+ * 10 dt_exp.
+ */
+inline std::string
+periodic_blocks_scene()
+{
+  return R"(
+set Dimension = 2
+subsection Geometry
+  set Upper corner    = 1.0, 1.1
+  set Number of cells = 32, 35
+end
+subsection Grains
+  set Number of grains = 2
+  set Points per cell  = 2
+  subsection Grain 1
+    set Shape        = box
+    set Lower corner = 0, 0
+    set Upper corner = 0.5, 0.5
+    set Material     = block
+    set Velocity     = 0.5, 0
+  end
+  subsection Grain 2
+    set Shape        = box
+    set Lower corner = 0.5, 0
+    set Upper corner = 1, 0.3
+    set Material     = block
+    set Velocity     = -0.5, 0
+  end
+end
+subsection Time integration
+  set Maximum number of steps = 20
+  set Gravity = 0, -10
+end
+subsection Implicit solver
+  set Maximum time step factor = 10
+end
+subsection Contact
+  set Friction coefficient = 0.3
+end
+subsection Boundary
+  set Bottom = wall
+  set Left   = periodic
+  set Right  = periodic
+  set Wall friction coefficient = 0.5
+end
+)";
+}
+
+
+/**
  * Whether the statistics @p table has a step and every step ended with
  * ||F|| / F_scale < @p tol (the first row is the initial state).
  */

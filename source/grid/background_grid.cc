@@ -212,7 +212,9 @@ namespace gmpm
   unsigned int
   BackgroundGrid<dim>::n_node_colours(const unsigned int d) const
   {
-    return (periodic[d] && n_cells[d] % 3 == 1) ? 4 : 3;
+    // Periodic: the colours i % 3 repeat along the cycle only if 3 divides
+    // it; one or two nodes before the wrap take colours of their own.
+    return periodic[d] ? 3 + n_cells[d] % 3 : 3;
   }
 
 
@@ -259,9 +261,12 @@ namespace gmpm
     for (unsigned int d = 0; d < dim; ++d)
       {
         const unsigned int i = index[d];
-        // Node n - 1 neighbours node 0 across a periodic side.
+        // Across a periodic side node n - 1 neighbours node 0: with n = 3k
+        // + r, the last r nodes take colours 3, ..., 2 + r, so that nodes
+        // of one colour stay three apart around the cycle.
+        const unsigned int r = n_node_colours(d) - 3;
         const unsigned int c =
-          (n_node_colours(d) == 4 && i == n_cells[d] - 1) ? 3 : i % 3;
+          (r > 0 && i + r >= n_cells[d]) ? 3 + (i + r - n_cells[d]) : i % 3;
         colour += c * stride;
         stride *= n_node_colours(d);
       }

@@ -62,18 +62,23 @@ namespace gmpm
             m.locally_owned_size() + m.get_partitioner()->n_ghost_indices();
           for (unsigned int i = 0; i < n; i += dim)
             if (m.local_element(i) > 0)
-              node_grains.emplace_back(to_grid[i] / dim, g);
+              node_grains.push_back({to_grid[i] / dim, g, i});
         }
-    std::sort(node_grains.begin(), node_grains.end());
+    std::sort(node_grains.begin(),
+              node_grains.end(),
+              [](const NodeGrain &a, const NodeGrain &b) {
+                return a.node < b.node ||
+                       (a.node == b.node && a.grain < b.grain);
+              });
     std::vector<unsigned int> pairs;
     for (auto begin = node_grains.begin(); begin != node_grains.end();)
       {
         auto end = begin;
-        while (end != node_grains.end() && end->first == begin->first)
+        while (end != node_grains.end() && end->node == begin->node)
           ++end;
         for (auto a = begin; a != end; ++a)
           for (auto b = a + 1; b != end; ++b)
-            pairs.insert(pairs.end(), {a->second, b->second});
+            pairs.insert(pairs.end(), {a->grain, b->grain});
         begin = end;
       }
     std::vector<std::set<unsigned int>> neighbours(grains.size());
@@ -271,7 +276,6 @@ namespace gmpm
       }
     unknown_index.resize(grains.size());
     unknown_colour.resize(grains.size());
-    cells.resize(grains.size());
     cell_dofs.resize(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
@@ -287,9 +291,8 @@ namespace gmpm
             unknown_index[g][i]  = std::int64_t(index[g].local_element(i)) - 1;
             unknown_colour[g][i] = int(colour[g].local_element(i)) - 1;
           }
-        cells[g] = grains[g]->owned_cells();
         cell_dofs[g].clear();
-        for (const unsigned int cell : cells[g])
+        for (const unsigned int cell : grains[g]->owned_cells())
           cell_dofs[g].push_back(grains[g]->cell_dofs(cell));
       }
   }
@@ -327,40 +330,32 @@ namespace gmpm
     };
     constexpr unsigned int dofs_per_cell = GrainField<dim>::dofs_per_cell;
     for (unsigned int g = 0; g < grains.size(); ++g)
-      for (unsigned int b = 0; b < cells[g].size(); ++b)
-        {
-          const unsigned int *dofs = cell_dofs[g][b];
-          for (unsigned int l = 0; l < dofs_per_cell; ++l)
-            if (unknown_colour[g][dofs[l]] == int(c))
-              for (unsigned int k = 0; k < dofs_per_cell; ++k)
-                {
-                  const std::int64_t col = unknown_index[g][dofs[l]];
-                  add(g, dofs[k], col);
-                  // With contact coupling, the same node and component of
-                  // every other grain that has mass there with g.
-                  if (node_grains.empty() ||
-                      grains[g]->mass().local_element(dofs[k]) <= 0)
-                    continue;
-                  const auto group = std::equal_range(
-                    node_grains.begin(),
-                    node_grains.end(),
-                    std::make_pair(grains[g]->local_to_grid()[dofs[k]] / dim,
-                                   0u),
-                    [](const auto &a, const auto &b) {
-                      return a.first < b.first;
-                    });
-                  if (group.second - group.first < 2)
-                    continue;
-                  for (auto other = group.first; other != group.second; ++other)
-                    if (other->second != g)
-                      {
-                        const unsigned int *other_dofs =
-                          grains[other->second]->cell_dofs(cells[g][b]);
-                        AssertThrow(other_dofs != nullptr, ExcInternalError());
-                        add(other->second, other_dofs[k], col);
-                      }
-                }
-        }
+      for (const unsigned int *dofs : cell_dofs[g])
+        for (unsigned int l = 0; l < dofs_per_cell; ++l)
+          if (unknown_colour[g][dofs[l]] == int(c))
+            for (unsigned int k = 0; k < dofs_per_cell; ++k)
+              {
+                const std::int64_t col = unknown_index[g][dofs[l]];
+                add(g, dofs[k], col);
+                // With contact coupling, the same node and component of
+                // every other grain that has mass there with g (at a
+                // periodic node, through the image of the node).
+                if (node_grains.empty() ||
+                    grains[g]->mass().local_element(dofs[k]) <= 0)
+                  continue;
+                const unsigned int node =
+                  grains[g]->local_to_grid()[dofs[k]] / dim;
+                const auto group =
+                  std::equal_range(node_grains.begin(),
+                                   node_grains.end(),
+                                   NodeGrain{node, 0, 0},
+                                   [](const NodeGrain &a, const NodeGrain &b) {
+                                     return a.node < b.node;
+                                   });
+                for (auto other = group.first; other != group.second; ++other)
+                  if (other->grain != g)
+                    add(other->grain, other->dof + dofs[k] % dim, col);
+              }
   }
 
 

@@ -94,9 +94,10 @@ namespace gmpm
     /**
      * Probing colour of the grid node at @p vertex: nodes of one colour
      * are at least three nodes apart in every direction, also across
-     * periodic sides, so they never share a cell (Eq. (115) in 2D: 9
-     * colours, 3 per direction; 4 in a periodic direction whose number of
-     * cells leaves 1 modulo 3).
+     * periodic sides, so no node has two of them among its neighbours
+     * (Eq. (115) in 2D: 9 colours, 3 per direction; in a periodic
+     * direction of 3k + r cells, 3 + r, the last r nodes before the wrap
+     * taking colours of their own).
      */
     unsigned int
     node_colour(const Point<dim> &vertex) const;

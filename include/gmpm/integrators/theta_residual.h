@@ -174,11 +174,19 @@ namespace gmpm
      */
     std::vector<unsigned int> grain_class;
     unsigned int              n_grain_classes = 1;
+    /** A grain with mass at a grid node: the grain's local index of the
+     *  node's first component (periodic images included). */
+    struct NodeGrain
+    {
+      unsigned int node;
+      unsigned int grain;
+      unsigned int dof;
+    };
     /**
-     * With contact coupling, (grid-local node, grain) for each node where
-     * a grain with unknowns has mass, owned or ghost, sorted.
+     * With contact coupling, every node where a grain with unknowns has
+     * mass, owned or ghost, sorted by grid-local node and grain.
      */
-    std::vector<std::pair<unsigned int, unsigned int>> node_grains;
+    std::vector<NodeGrain> node_grains;
 
     /** Fill grain_class for contact coupling. Collective. */
     void
@@ -190,13 +198,10 @@ namespace gmpm
      */
     std::vector<std::vector<std::int64_t>> unknown_index;
     std::vector<std::vector<int>>          unknown_colour;
-    /** Per grain, its locally owned footprint cells (active cell index)
-     *  and their DoFs. */
-    std::vector<std::vector<unsigned int>>         cells;
+    /** Per grain, the DoFs of its locally owned footprint cells. */
     std::vector<std::vector<const unsigned int *>> cell_dofs;
 
-    /** Fill unknown_index, unknown_colour, cells and cell_dofs.
-     *  Collective. */
+    /** Fill unknown_index, unknown_colour and cell_dofs. Collective. */
     void
     number_unknowns();
 
