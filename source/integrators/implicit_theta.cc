@@ -71,7 +71,7 @@ namespace gmpm
             preconditioner_layout = residual->unknown_layout();
             steps_since_probing   = 0;
           }
-        const solvers::SolveReport attempt =
+        solvers::SolveReport attempt =
           solver.solve(*residual,
                        x,
                        parameters.characteristic_velocity *
@@ -82,10 +82,24 @@ namespace gmpm
         totals.residual_evaluations += attempt.residual_evaluations;
         totals.preconditioner_builds += attempt.preconditioner_builds;
         totals.relative_residual = attempt.relative_residual;
-        if (attempt.converged)
+        // A converged iterate can still compress a point to V <= 0 (39)
+        // through a node of tiny mass, whose velocity error the mass-
+        // weighted residual (96) hardly sees: such a step is retried with
+        // a smaller dt, like a Newton failure.
+        const double volume_ratio =
+          attempt.converged ? residual->min_volume_ratio() : 1.;
+        if (attempt.converged && volume_ratio > 0)
           {
             totals.converged = true;
             break;
+          }
+        if (attempt.converged)
+          {
+            std::ostringstream message;
+            message << "Newton converged, but a material point would be "
+                       "compressed to V / V0 = "
+                    << volume_ratio << " (Eq. (39))";
+            attempt.failure = message.str();
           }
         if (failed_attempts.size() == parameters.max_halvings)
           {

@@ -154,7 +154,10 @@ namespace gmpm
   {
     using Evaluation = typename GrainContact<dim>::Evaluation;
     set_trial_velocity(x);
-    transfer.internal_force(dt, theta, false, grains);
+    const double volume_ratio =
+      transfer.internal_force(dt, theta, false, grains).min_volume_ratio;
+    if (kind == Residual::newton)
+      newton_volume_ratio = volume_ratio;
     const bool perturbed =
       kind == Residual::linearized || kind == Residual::simplified;
     decisions.start(perturbed ? ContactDecisions::Mode::replay :
@@ -394,6 +397,17 @@ namespace gmpm
     return grains.empty() ||
            Utilities::MPI::min(same ? 1u : 0u,
                                grains[0]->mass().get_mpi_communicator()) == 1;
+  }
+
+
+  template <int dim>
+  double
+  ThetaResidual<dim>::min_volume_ratio() const
+  {
+    return grains.empty() ?
+             newton_volume_ratio :
+             Utilities::MPI::min(newton_volume_ratio,
+                                 grains[0]->mass().get_mpi_communicator());
   }
 
 

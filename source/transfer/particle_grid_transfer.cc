@@ -257,8 +257,9 @@ namespace gmpm
         double                       *q = c.properties;
         const SymmetricTensor<2, dim> de =
           dt * strain_rate(c, velocity[c.grain]); // Eqs. (38), (46)
-        const double                  V0     = q[PP::volume];
-        const double                  V1     = V0 * (1. + trace(de)); // (39)
+        const double V0       = q[PP::volume];
+        const double V1       = V0 * (1. + trace(de)); // (39)
+        work.min_volume_ratio = std::min(work.min_volume_ratio, 1. + trace(de));
         const SymmetricTensor<2, dim> sigma0 = PP::get_tensor(q, PP::stress);
         const ArrayView<double> state1(new_state.data(), n_state[c.grain]);
         const StressUpdate<dim> update =

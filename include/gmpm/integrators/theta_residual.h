@@ -13,6 +13,8 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <limits>
+
 namespace gmpm
 {
   /**
@@ -125,6 +127,13 @@ namespace gmpm
     std::vector<unsigned int>
     unknown_layout() const;
 
+    /**
+     * The smallest V^1 / V^0 of any point, Eq. (39), at the last newton
+     * evaluation, over all ranks. Collective.
+     */
+    double
+    min_volume_ratio() const;
+
     /** sum_p m_p over all ranks (for F_scale, Eq. (106)). */
     double
     total_mass() const;
@@ -207,6 +216,8 @@ namespace gmpm
 
     /** Recorded at newton evaluations, replayed at perturbed ones. */
     ContactDecisions decisions;
+    /** This rank's smallest V^1 / V^0 at the last newton evaluation. */
+    double newton_volume_ratio = std::numeric_limits<double>::infinity();
   };
 } // namespace gmpm
 

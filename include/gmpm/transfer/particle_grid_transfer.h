@@ -10,6 +10,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -92,7 +93,7 @@ namespace gmpm
      *
      * With @p commit the points take e^1, V^1, sigma^1 and the material
      * state at level 1, and the result holds this rank's work sums;
-     * otherwise no point changes and the result is zero.
+     * otherwise no point changes and only min_volume_ratio is set.
      */
     struct InternalWork
     {
@@ -105,6 +106,8 @@ namespace gmpm
       double plastic_dissipation = 0;
       /** s^1 - s^0, the change of the strain energy of Eq. (78) (J; J/m). */
       double strain_energy_change = 0;
+      /** The smallest V^1 / V^0 = 1 + tr de of Eq. (39) on this rank. */
+      double min_volume_ratio = std::numeric_limits<double>::infinity();
     };
 
     InternalWork
