@@ -43,9 +43,9 @@ end
 
 struct Counts
 {
-  double       krylov_per_newton;
-  unsigned int halvings;
-  bool         converged;
+  double             krylov_per_newton;
+  unsigned long long halvings;
+  bool               converged;
 };
 
 
@@ -79,25 +79,32 @@ subsection Implicit solver
 }
 
 
-void
-print(const std::string &label, const Counts &c)
+/** Runs of @p scene with both couplings, printed; per grain first. */
+std::pair<Counts, Counts>
+per_grain_and_contact(const std::string &scene,
+                      const std::string &name,
+                      const std::string &label)
 {
-  deallog << label << ": GMRES/Newton " << std::fixed << std::setprecision(2)
-          << c.krylov_per_newton << ", halvings " << c.halvings
-          << std::defaultfloat << std::setprecision(6) << std::endl;
+  const std::pair<Counts, Counts> c{run(scene, "per grain", name + "_grain"),
+                                    run(scene, "contact", name + "_contact")};
+  for (const auto &[coupling, counts] : {std::make_pair("per grain", c.first),
+                                         std::make_pair("contact", c.second)})
+    deallog << label << ", " << coupling << ": GMRES/Newton " << std::fixed
+            << std::setprecision(2) << counts.krylov_per_newton << ", halvings "
+            << counts.halvings << std::defaultfloat << std::setprecision(6)
+            << std::endl;
+  return c;
 }
 
 
 int
 main(int argc, char **argv)
 {
-  MPILogInit   log(argc, argv);
-  const Counts plate_grain =
-    run(bonded_plate, "per grain", "implicit_multigrid_03_plate_grain");
-  const Counts plate_contact =
-    run(bonded_plate, "contact", "implicit_multigrid_03_plate_contact");
-  print("bonded plate, per grain", plate_grain);
-  print("bonded plate, contact", plate_contact);
+  MPILogInit log(argc, argv);
+  const auto [plate_grain, plate_contact] =
+    per_grain_and_contact(bonded_plate,
+                          "implicit_multigrid_03_plate",
+                          "bonded plate");
   deallog << "bonded plate, contact: every step converged, no halving, "
              "GMRES/Newton <= 5: "
           << check(plate_contact.converged && plate_contact.halvings == 0 &&
@@ -106,12 +113,10 @@ main(int argc, char **argv)
   deallog << "bonded plate, per grain: dt halved: "
           << check(plate_grain.halvings > 0) << std::endl;
 
-  const Counts blocks_grain =
-    run(periodic_blocks, "per grain", "implicit_multigrid_03_blocks_grain");
-  const Counts blocks_contact =
-    run(periodic_blocks, "contact", "implicit_multigrid_03_blocks_contact");
-  print("periodic blocks, per grain", blocks_grain);
-  print("periodic blocks, contact", blocks_contact);
+  const auto [blocks_grain, blocks_contact] =
+    per_grain_and_contact(periodic_blocks,
+                          "implicit_multigrid_03_blocks",
+                          "periodic blocks");
   deallog << "periodic blocks: both converged, contact needs fewer GMRES "
              "iterations per Newton iteration: "
           << check(blocks_grain.converged && blocks_contact.converged &&

@@ -30,6 +30,7 @@
 #include <Epetra_Operator.h>
 #include <Epetra_Vector.h>
 
+#include "probed_operators.h"
 #include "scenes.h"
 #include "tests.h"
 
@@ -129,31 +130,6 @@ end
 };
 
 
-/**
- * A vector with entries in [-1, 1] that depend on the global index only
- * (the local unknowns of a rank follow those of the ranks before it).
- */
-std::vector<double>
-pseudo_random(const Block &block, const unsigned int seed)
-{
-  const int           first = block.jacobian->matrix().RowMap().MinMyGID();
-  std::vector<double> r(block.x.size());
-  for (unsigned int i = 0; i < r.size(); ++i)
-    r[i] = std::sin(1.7 * (i + first) + seed) * std::cos(0.3 * (i + first));
-  return r;
-}
-
-
-double
-norm(const std::vector<double> &v)
-{
-  double s = 0;
-  for (const double a : v)
-    s += a * a;
-  return std::sqrt(Utilities::MPI::sum(s, MPI_COMM_WORLD));
-}
-
-
 double
 max_abs(const Epetra_CrsMatrix &A)
 {
@@ -171,28 +147,13 @@ max_abs(const Epetra_CrsMatrix &A)
 }
 
 
-/** Residual reduction per cycle of x += V (b - A x), 10 cycles. */
+/** The stand-alone V-cycle's convergence factor on the block. */
 double
 convergence_factor(Block &block)
 {
   const auto V =
     gmpm::solvers::geometric_multigrid(*block.jacobian, *block.residual, 10);
-  const Epetra_CrsMatrix &A = block.jacobian->matrix();
-  const unsigned int      n = block.x.size();
-  std::vector<double> b = pseudo_random(block, 3), x(n, 0.), r = b, Ax, y(n);
-  const double        r0 = norm(r);
-  for (unsigned int k = 0; k < 10; ++k)
-    {
-      Epetra_Vector R(View, A.RowMap(), r.data());
-      Epetra_Vector Y(View, A.RowMap(), y.data());
-      V->ApplyInverse(R, Y);
-      for (unsigned int i = 0; i < n; ++i)
-        x[i] += y[i];
-      block.jacobian->vmult(x, Ax);
-      for (unsigned int i = 0; i < n; ++i)
-        r[i] = b[i] - Ax[i];
-    }
-  return std::pow(norm(r) / r0, 0.1);
+  return convergence_factor(*block.jacobian, *V);
 }
 
 
@@ -206,7 +167,7 @@ main(int argc, char **argv)
           << ", stored entries: " << block.jacobian->n_nonzeros() << std::endl;
 
   // Assembled against matrix-free, Eq. (113).
-  const std::vector<double> r   = pseudo_random(block, 1);
+  const std::vector<double> r   = pseudo_random(*block.jacobian, 1);
   const double              eps = gmpm::solvers::finite_difference_step(
     block.x,
     r,

@@ -40,22 +40,13 @@
 #include <Epetra_Operator.h>
 #include <Epetra_Vector.h>
 
+#include "probed_operators.h"
 #include "scenes.h"
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
 using Coupling    = gmpm::parameters::PreconditionerCoupling;
 constexpr int dim = 2;
-
-double
-norm(const std::vector<double> &v)
-{
-  double s = 0;
-  for (const double a : v)
-    s += a * a;
-  return std::sqrt(Utilities::MPI::sum(s, MPI_COMM_WORLD));
-}
-
 
 /**
  * A two-grain scene @p text at dt = @p factor 0.25 dx / c of its stiffest
@@ -148,17 +139,6 @@ struct TwoGrains
     return Jr;
   }
 
-  /** A vector that depends on the global index only. */
-  std::vector<double>
-  pseudo_random(const unsigned int seed) const
-  {
-    const int           first = jacobian[0]->matrix().RowMap().MinMyGID();
-    std::vector<double> r(x.size());
-    for (unsigned int i = 0; i < r.size(); ++i)
-      r[i] = std::sin(1.7 * (i + first) + seed) * std::cos(0.3 * (i + first));
-    return r;
-  }
-
   gmpm::parameters::RunParameters<dim>                        prm;
   std::unique_ptr<gmpm::BackgroundGrid<dim>>                  grid;
   std::unique_ptr<gmpm::GridNodes<dim>>                       grid_nodes;
@@ -174,30 +154,6 @@ struct TwoGrains
   std::vector<double>                                         x, F;
   std::vector<std::unique_ptr<gmpm::solvers::ProbedJacobian>> jacobian;
 };
-
-
-/** Residual reduction per cycle of y += V (b - A y), 10 cycles. */
-double
-convergence_factor(const TwoGrains                     &scene,
-                   const gmpm::solvers::ProbedJacobian &A,
-                   const Epetra_Operator               &V)
-{
-  const unsigned int  n = scene.x.size();
-  std::vector<double> b = scene.pseudo_random(3), y(n, 0.), r = b, Ay, z(n);
-  const double        r0 = norm(r);
-  for (unsigned int k = 0; k < 10; ++k)
-    {
-      Epetra_Vector R(View, A.matrix().RowMap(), r.data());
-      Epetra_Vector Z(View, A.matrix().RowMap(), z.data());
-      V.ApplyInverse(R, Z);
-      for (unsigned int i = 0; i < n; ++i)
-        y[i] += z[i];
-      A.vmult(y, Ay);
-      for (unsigned int i = 0; i < n; ++i)
-        r[i] = b[i] - Ay[i];
-    }
-  return std::pow(norm(r) / r0, 0.1);
-}
 
 
 int
@@ -218,7 +174,7 @@ main(int argc, char **argv)
           << scene.jacobian[0]->n_nonzeros() << " / "
           << scene.jacobian[1]->n_nonzeros() << std::endl;
 
-  const std::vector<double> r           = scene.pseudo_random(1);
+  const std::vector<double> r           = pseudo_random(*scene.jacobian[0], 1);
   const std::vector<double> matrix_free = scene.matrix_free(r);
   for (unsigned int c = 0; c < 2; ++c)
     {
@@ -240,7 +196,7 @@ main(int argc, char **argv)
       const auto   V = gmpm::solvers::geometric_multigrid(*scene.jacobian[c],
                                                         *scene.residual[c],
                                                         10);
-      const double factor = convergence_factor(scene, *scene.jacobian[1], *V);
+      const double factor = convergence_factor(*scene.jacobian[1], *V);
       deallog << "V-cycle of the "
               << (c == 0 ? "per-grain Jacobian on J: factor > 10: " :
                            "coupled Jacobian on J: factor < 0.3: ")
@@ -254,7 +210,7 @@ main(int argc, char **argv)
   TwoGrains blocks(periodic_blocks_scene() + elastic_material("block", "10e6"),
                    10);
   std::vector<double>       Jr, difference(blocks.x.size());
-  const std::vector<double> q        = blocks.pseudo_random(2);
+  const std::vector<double> q        = pseudo_random(*blocks.jacobian[0], 2);
   const std::vector<double> expected = blocks.matrix_free(q);
   blocks.jacobian[1]->vmult(q, Jr);
   for (unsigned int i = 0; i < q.size(); ++i)
