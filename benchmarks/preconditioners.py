@@ -35,13 +35,10 @@ import argparse
 import math
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
-from prm_text import last_settings_only
-
-TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from gmpm_runs import TOP, build_gmpm, run as run_gmpm
 PRECONDITIONERS = ["weighted Jacobi", "algebraic multigrid", "geometric multigrid"]
 
 
@@ -53,28 +50,8 @@ def substitute(text, key, value):
 
 
 def run(gmpm, work, name, text):
-    """Run the scene @p text; its measured totals."""
-    text += "\nsubsection Output\n  set Directory = %s\n  set Output interval = 0\n" \
-            "  set Progress interval = 0\nend\n" % name
-    path = os.path.join(work, name + ".prm")
-    open(path, "w").write(last_settings_only(text))
-    result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
-    if result.returncode != 0:
-        return {"failed": (result.stdout + result.stderr).strip().splitlines()[-1]}
-    finished = re.search(r"Finished: (\d+) steps .*max \|E - E0\|/E_s = ([0-9.e+-]+|nan|inf); "
-                         r"([0-9.e+]+) particle-steps/s", result.stdout)
-    totals = re.search(r"Newton iterations (\d+), linear iterations (\d+), .*residual evaluations "
-                       r"(\d+), preconditioner builds (\d+), dt halvings (\d+)", result.stdout)
-    n_points = int(re.search(r"(\d+) material points", result.stdout).group(1))
-    steps, rate = int(finished.group(1)), float(finished.group(3))
-    return {"steps": steps, "seconds": n_points * steps / rate,
-            "max_energy_change": float(finished.group(2)),
-            "newton": int(totals.group(1)), "linear": int(totals.group(2)),
-            "evaluations": int(totals.group(3)), "builds": int(totals.group(4)),
-            "halvings": int(totals.group(5))} if totals else {
-            "steps": steps, "seconds": n_points * steps / rate, "newton": 0, "linear": 0,
-            "evaluations": 0, "builds": 0, "halvings": 0,
-            "max_energy_change": float(finished.group(2))}
+    """Run the scene @p text without frames; its measured totals."""
+    return run_gmpm(gmpm, work, name, text, "  set Output interval = 0\n")
 
 
 HEADER = "%-44s %5s %4s %6s %6s %6s %7s %6s %9s" % (
@@ -171,9 +148,7 @@ def main():
     parser.add_argument("--rebuild", type=int, default=1,
                         help="table1: Preconditioner rebuild interval")
     args = parser.parse_args()
-    subprocess.run(["bash", os.path.join(TOP, "scripts", "build.sh")], check=True,
-                   stdout=subprocess.DEVNULL)
-    gmpm = os.path.join(os.environ.get("GMPM_BUILD_DIR", os.path.join(TOP, "build")), "gmpm")
+    gmpm = build_gmpm()
     with tempfile.TemporaryDirectory() as work:
         if args.which == "table1":
             table1(gmpm, work, int(args.cells or 64), args.rebuild)

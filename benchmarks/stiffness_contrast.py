@@ -23,27 +23,12 @@ build/).
 """
 import argparse
 import os
-import re
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-from prm_text import last_settings_only
-
-TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def grain_table(directory):
-    """The per-grain table of a run, as a dict of columns by name."""
-    path = os.path.join(directory, "grain_statistics")
-    names = [line.split()[2].rstrip(":") for line in open(path)
-             if re.match(r"#\s+\d+ ", line)]
-    data = np.loadtxt(path, ndmin=2)
-    if data.shape[0] == 0 or data.shape[1] != len(names):
-        sys.exit("%s: no rows, or %d columns for %d names" % (path, data.shape[1], len(names)))
-    return {name: data[:, k] for k, name in enumerate(names)}
+from gmpm_runs import TOP, build_gmpm, grain_table, run as run_gmpm
 
 
 def settlement(directory):
@@ -56,24 +41,8 @@ def settlement(directory):
 
 def run(gmpm, work, name, extra):
     text = open(os.path.join(TOP, "benchmarks", "stiff_plate.prm")).read() + extra
-    text += ("\nsubsection Output\n  set Directory = %s\n  set Progress interval = 0\n"
-             "  set Write grain statistics = true\n  set Statistics interval = 1\nend\n" % name)
-    path = os.path.join(work, name + ".prm")
-    open(path, "w").write(last_settings_only(text))
-    result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
-    if result.returncode != 0:
-        return {"failed": (result.stdout + result.stderr).strip().splitlines()[-1]}
-    finished = re.search(r"Finished: (\d+) steps .*; ([0-9.e+]+) particle-steps/s", result.stdout)
-    n_points = int(re.search(r"(\d+) material points", result.stdout).group(1))
-    totals = re.search(r"Newton iterations (\d+), linear iterations (\d+), .*residual evaluations "
-                       r"(\d+), preconditioner builds (\d+), dt halvings (\d+)", result.stdout)
-    steps, rate = int(finished.group(1)), float(finished.group(2))
-    r = {"steps": steps, "seconds": n_points * steps / rate,
-         "directory": os.path.join(work, name)}
-    if totals:
-        r.update({"newton": int(totals.group(1)), "linear": int(totals.group(2)),
-                  "halvings": int(totals.group(5))})
-    return r
+    return run_gmpm(gmpm, work, name, text,
+                    "  set Write grain statistics = true\n  set Statistics interval = 1\n")
 
 
 def explicit(alpha):
@@ -93,9 +62,7 @@ def main():
     parser.add_argument("--reference", default=None,
                         help="output directory of an explicit alpha = 0.1 run of the scene")
     args = parser.parse_args()
-    subprocess.run(["bash", os.path.join(TOP, "scripts", "build.sh")], check=True,
-                   stdout=subprocess.DEVNULL)
-    gmpm = os.path.join(os.environ.get("GMPM_BUILD_DIR", os.path.join(TOP, "build")), "gmpm")
+    gmpm = build_gmpm()
     with tempfile.TemporaryDirectory() as work:
         runs = [("explicit alpha = 0.25", explicit(0.25))]
         for theta in (0.5, 1.0):
@@ -125,11 +92,11 @@ def main():
                 continue
             t, u = settlement(r["directory"])
             error = np.max(np.abs(np.interp(t_ref, t, u) - u_ref)) / scale
-            newton = r.get("newton", 0)
+            newton = r["newton"]
             print("%-28s %6d %6s %8s %5s %9.2f %9.2e %8.2f" % (
                 label, r["steps"], newton or "-",
                 "%.2f" % (r["linear"] / newton) if newton else "-",
-                r.get("halvings", "-"), r["seconds"], error,
+                r["halvings"] if newton else "-", r["seconds"], error,
                 baseline / r["seconds"] if baseline else float("nan")))
 
 

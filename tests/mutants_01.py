@@ -166,6 +166,9 @@ def main():
             for n, (description, text) in enumerate(corpus):
                 work = os.path.join(top, "%04d" % n)
                 os.makedirs(work)
+                # Scenes name their packing files relative to the top
+                # directory (prm/...).
+                os.symlink(os.path.abspath(prm_dir), os.path.join(work, "prm"))
                 futures.append(pool.submit(run, gmpm, description, text, work))
             for future in futures:
                 results.append(future.result())

@@ -232,7 +232,7 @@ end
  * atan(@p tan_alpha) (an incline along +x), wall friction @p mu, for 1 s;
  * with @p stack two boxes of 0.5 m x 0.25 m, one on the other. Written to
  * @p name + ".prm", output to @p name, grain statistics on; @p extra are
- * further entries of "Time integration".
+ * further entries of "Time integration", @p output_extra of "Output".
  */
 inline void
 write_resting_box(const std::string &name,
@@ -240,7 +240,8 @@ write_resting_box(const std::string &name,
                   const double       tan_alpha,
                   const double       mu,
                   const bool         stack,
-                  const std::string &extra = "")
+                  const std::string &extra        = "",
+                  const std::string &output_extra = "")
 {
   const double      g      = 9.81;
   const double      alpha  = std::atan(tan_alpha);
@@ -295,7 +296,10 @@ subsection Boundary
   set Wall friction coefficient = )" +
                std::to_string(mu) + R"(
 end
-)" + output_section(name, "  set Write grain statistics = true\n"));
+)" +
+               output_section(name,
+                              "  set Write grain statistics = true\n" +
+                                output_extra));
 }
 
 /**

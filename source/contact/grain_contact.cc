@@ -246,10 +246,16 @@ namespace gmpm
             l.dp_normal -= (l.m / M) * sum_normal;
             l.dp_friction -= (l.m / M) * sum_friction;
             l.dp_bond -= (l.m / M) * sum_bond;
-            const Tensor<1, dim> p_new =
-              l.p + l.dp_normal + l.dp_friction + l.dp_bond;
+            const Tensor<1, dim> dp = l.dp_normal + l.dp_friction + l.dp_bond;
+            const Tensor<1, dim> p_new = l.p + dp;
             for (unsigned int d = 0; d < dim; ++d)
-              grain.new_momentum().local_element(e.dof + d) = p_new[d];
+              {
+                grain.new_momentum().local_element(e.dof + d) = p_new[d];
+                ledger.add_impulse(e.grain * dim + d, dp[d]);
+                if (driver >= 0)
+                  ledger.add_impulse(entries[begin + driver].grain * dim + d,
+                                     -dp[d]);
+              }
             // Work of the correction with the corrected velocity, Eqs. (79),
             // (81).
             ledger.normal_work += (p_new * l.dp_normal) / l.m;

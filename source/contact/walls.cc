@@ -56,7 +56,8 @@ namespace gmpm
 
   template <int dim>
   ContactLedger
-  Walls<dim>::apply(const GrainField<dim>                      &grain,
+  Walls<dim>::apply(const unsigned int                          grain_index,
+                    const GrainField<dim>                      &grain,
                     LinearAlgebra::distributed::Vector<double> &momentum,
                     ContactDecisions                           *decisions) const
   {
@@ -86,7 +87,10 @@ namespace gmpm
             // No slip: the node takes the wall's velocity.
             const Tensor<1, dim> p_new = p - q;
             for (unsigned int d = 0; d < dim; ++d)
-              momentum.local_element(first + d) = p_new[d];
+              {
+                momentum.local_element(first + d) = p_new[d];
+                ledger.add_impulse(grain_index * dim + d, -q[d]);
+              }
             ++ledger.n_contact_nodes;
             ledger.normal_work -= (p_new * q) / m;
             continue;
@@ -122,7 +126,11 @@ namespace gmpm
           }
         const Tensor<1, dim> p_new = p + dp_normal + dp_friction;
         for (unsigned int d = 0; d < dim; ++d)
-          momentum.local_element(first + d) = p_new[d];
+          {
+            momentum.local_element(first + d) = p_new[d];
+            ledger.add_impulse(grain_index * dim + d,
+                               dp_normal[d] + dp_friction[d]);
+          }
         ++ledger.n_contact_nodes;
         ledger.normal_work += (p_new * dp_normal) / m;
         ledger.friction_work += (p_new * dp_friction) / m;

@@ -20,8 +20,10 @@ namespace gmpm
   {
     using PP                         = PointProperties<dim>;
     constexpr unsigned int n_angular = GrainMotion<dim>::n_angular;
-    // Per grain: M, sum m x, P, sum m x x v, sum m |x|^2; one reduction.
-    constexpr unsigned int n_sums = 2 + 2 * dim + n_angular;
+    constexpr unsigned int n_sym     = PP::n_sym;
+    // Per grain: M, sum m x, P, sum m x x v, sum m |x|^2, V, sum V sigma;
+    // one reduction.
+    constexpr unsigned int n_sums = 3 + 2 * dim + n_angular + n_sym;
     std::vector<double>    sums(n_grains * n_sums, 0.);
     for (const auto &particle : points.handler())
       {
@@ -46,6 +48,10 @@ namespace gmpm
               s[1 + 2 * dim + d] += l[d];
           }
         s[1 + 2 * dim + n_angular] += m * x.norm_square();
+        const double V = q[PP::volume];
+        s[2 + 2 * dim + n_angular] += V;
+        for (unsigned int k = 0; k < n_sym; ++k)
+          s[3 + 2 * dim + n_angular + k] += V * q[PP::stress + k];
       }
     Utilities::MPI::sum(sums, points.communicator(), sums);
 
@@ -76,6 +82,11 @@ namespace gmpm
           }
         m.moment_of_inertia =
           s[1 + 2 * dim + n_angular] - m.mass * x_c.norm_square();
+        m.volume = s[2 + 2 * dim + n_angular];
+        if (m.volume > 0)
+          for (unsigned int k = 0; k < n_sym; ++k)
+            m.mean_stress.access_raw_entry(k) =
+              s[3 + 2 * dim + n_angular + k] / m.volume;
       }
     return motion;
   }

@@ -442,12 +442,10 @@ namespace gmpm
                                GrainContact<dim>::Evaluation::final,
                                nullptr,
                                nullptr);
-    for (ContactLedger *ledger : {&report.grain_contact, &report.walls})
-      {
-        ledger->normal_work /= theta;
-        ledger->friction_work /= theta;
-        ledger->bond_work /= theta;
-      }
+    // Corrections of the momentum at n + theta: over the step, 1 / theta
+    // of them, Eq. (41).
+    report.grain_contact.scale(1. / theta);
+    report.walls.scale(1. / theta);
     report.damping_dissipation /= theta;
     report.theta_dissipation   = work.elastic_stress_work;
     report.plastic_dissipation = work.plastic_dissipation;

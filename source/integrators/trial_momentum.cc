@@ -58,7 +58,7 @@ namespace gmpm
     for (unsigned int g = 0; g < grains.size(); ++g)
       if (!prescribed_motion.is_driven(g))
         report.walls +=
-          walls.apply(*grains[g], grains[g]->new_momentum(), decisions);
+          walls.apply(g, *grains[g], grains[g]->new_momentum(), decisions);
     return report;
   }
 

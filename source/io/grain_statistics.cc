@@ -6,6 +6,15 @@ namespace gmpm
   {
     const char *axis[] = {"x", "y", "z"};
 
+    /** Names of the independent stress components in deal.II's order. */
+    std::vector<std::string>
+    stress_components(const unsigned int dim)
+    {
+      if (dim == 2)
+        return {"xx", "yy", "xy"};
+      return {"xx", "yy", "zz", "xy", "xz", "yz"};
+    }
+
     Statistics
     grain_entries(const unsigned int dim)
     {
@@ -42,6 +51,23 @@ namespace gmpm
                           "kg m^2/s",
                           "L = sum_p m_p (x_p - x_c) x v_p about the centre "
                           "of mass");
+      entries.declare("volume", "m^3; m^2 in 2D", "V = sum_p V_p");
+      for (const std::string &component : stress_components(dim))
+        entries.declare("mean_stress_" + component,
+                        "Pa",
+                        "sum_p V_p sigma_p / V, compression negative");
+      for (unsigned int d = 0; d < dim; ++d)
+        entries.declare(std::string("contact_force_") + axis[d],
+                        "N; N/m in 2D",
+                        "mean force of the contact corrections since the "
+                        "previous row (their impulse over the elapsed "
+                        "time); for a driven grain the reaction of the "
+                        "grains it pushes");
+      for (unsigned int d = 0; d < dim; ++d)
+        entries.declare(std::string("wall_force_") + axis[d],
+                        "N; N/m in 2D",
+                        "mean force of the wall corrections since the "
+                        "previous row");
       return entries;
     }
   } // namespace
@@ -63,10 +89,14 @@ namespace gmpm
 
   template <int dim>
   void
-  GrainStatistics<dim>::write(const unsigned int                   step,
-                              const double                         time,
-                              const std::vector<GrainMotion<dim>> &motion)
+  GrainStatistics<dim>::write(const unsigned int                     step,
+                              const double                           time,
+                              const std::vector<GrainMotion<dim>>   &motion,
+                              const typename GrainForces<dim>::Mean &forces)
   {
+    AssertThrow(forces.contact.size() == motion.size() &&
+                  forces.wall.size() == motion.size(),
+                ExcInternalError());
     for (unsigned int g = 0; g < motion.size(); ++g)
       {
         const GrainMotion<dim> &m = motion[g];
@@ -94,6 +124,17 @@ namespace gmpm
           for (unsigned int d = 0; d < GrainMotion<dim>::n_angular; ++d)
             row.set(std::string("angular_momentum_") + axis[d],
                     m.angular_momentum[d]);
+        row.set("volume", m.volume);
+        const std::vector<std::string> components = stress_components(dim);
+        for (unsigned int k = 0; k < components.size(); ++k)
+          row.set("mean_stress_" + components[k],
+                  m.mean_stress.access_raw_entry(k));
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            row.set(std::string("contact_force_") + axis[d],
+                    forces.contact[g][d]);
+            row.set(std::string("wall_force_") + axis[d], forces.wall[g][d]);
+          }
         file.write_row(row);
       }
   }

@@ -308,7 +308,8 @@ namespace gmpm
     if (grain_statistics)
       grain_statistics->write(step,
                               time,
-                              measure_grain_motion(points, grains.size()));
+                              measure_grain_motion(points, grains.size()),
+                              grain_forces->take_mean(time, communicator));
   }
 
 
@@ -424,10 +425,13 @@ namespace gmpm
     n_frames                         = 0;
     accumulated_histogram.reset();
     if (prm.output.write_grain_statistics)
-      grain_statistics =
-        std::make_unique<GrainStatistics<dim>>(dir + "/grain_statistics",
-                                               prm.output.statistics_precision,
-                                               communicator);
+      {
+        grain_statistics = std::make_unique<GrainStatistics<dim>>(
+          dir + "/grain_statistics",
+          prm.output.statistics_precision,
+          communicator);
+        grain_forces = std::make_unique<GrainForces<dim>>(grains.size(), 0.);
+      }
     time = 0;
     step = 0;
     write_statistics(0., initial, StepReport());
@@ -481,6 +485,8 @@ namespace gmpm
     time_step_limit =
       2 * (report.failed_attempts.empty() ? time_step_limit : dt);
     ledger.add(report);
+    if (grain_forces)
+      grain_forces->add(report);
     summary.newton_iterations += report.solver.newton_iterations;
     summary.linear_iterations += report.solver.linear_iterations;
     summary.residual_evaluations += report.solver.residual_evaluations;

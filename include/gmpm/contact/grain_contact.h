@@ -92,7 +92,9 @@ namespace gmpm
      * mass_gradient() and point_volume()): phi = 1 for the explicit step,
      * phi = theta when new_momentum() holds the trial momentum at n + theta.
      * With @p decisions the bond, approach and slip decisions are recorded
-     * or replayed.
+     * or replayed. The ledger's impulse is that of each grain's corrections;
+     * at a node with two drivers, the one of the higher grain number takes
+     * the reaction.
      */
     ContactLedger
     apply(Grains           &grains,

@@ -50,13 +50,15 @@ namespace gmpm
     max_speed() const;
 
     /**
-     * Apply Eqs. (49)-(54) to the trial momentum @p momentum of @p grain
-     * (locally owned wall DoFs). The ledger counts the wall nodes
-     * corrected and the work of the friction. With @p decisions the
-     * approach and slip decisions are recorded or replayed.
+     * Apply Eqs. (49)-(54) to the trial momentum @p momentum of @p grain,
+     * grain number @p grain_index (locally owned wall DoFs). The ledger
+     * counts the wall nodes corrected, the work of the friction and the
+     * grain's impulse. With @p decisions the approach and slip decisions
+     * are recorded or replayed.
      */
     ContactLedger
-    apply(const GrainField<dim>                      &grain,
+    apply(const unsigned int                          grain_index,
+          const GrainField<dim>                      &grain,
           LinearAlgebra::distributed::Vector<double> &momentum,
           ContactDecisions *decisions = nullptr) const;
 

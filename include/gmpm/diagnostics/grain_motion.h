@@ -4,6 +4,7 @@
 #include <gmpm/particles/material_points.h>
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
 #include <vector>
@@ -16,7 +17,10 @@ namespace gmpm
    * P = sum_p m_p v_p, angular momentum about the centre of mass
    * L = sum_p m_p (x_p - x_c) x v_p and I = sum_p m_p |x_p - x_c|^2: in
    * 2D the moment of inertia about the axis through x_c normal to the
-   * plane (so L / I is the mean angular velocity), in 3D the polar moment.
+   * plane (so L / I is the mean angular velocity), in 3D the polar moment;
+   * the volume V = sum_p V_p and the volume-averaged stress
+   * sum_p V_p sigma_p / V, whose negative trace over dim is the grain's
+   * mean pressure (in 2D of the in-plane stress).
    * Positions are the wrapped ones: for a grain that straddles a periodic side,
    * x_c and L are not those of the grain.
    */
@@ -30,6 +34,9 @@ namespace gmpm
     Tensor<1, dim>       momentum;
     Tensor<1, n_angular> angular_momentum;
     double               moment_of_inertia = 0;
+    double               volume            = 0;
+    /** sum_p V_p sigma_p / V (Pa). */
+    SymmetricTensor<2, dim> mean_stress;
 
     /** Centre-of-mass velocity P / M (m/s). */
     Tensor<1, dim>

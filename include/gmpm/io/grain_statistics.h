@@ -1,6 +1,7 @@
 #ifndef gmpm_io_grain_statistics_h
 #define gmpm_io_grain_statistics_h
 
+#include <gmpm/diagnostics/grain_forces.h>
 #include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/io/statistics_file.h>
 
@@ -23,11 +24,13 @@ namespace gmpm
                     const unsigned int precision,
                     const MPI_Comm     communicator);
 
-    /** The rows of step @p step at time @p time (s). */
+    /** The rows of step @p step at time @p time (s): the grains' motion
+     *  and the mean forces on them since the previous rows. */
     void
-    write(const unsigned int                   step,
-          const double                         time,
-          const std::vector<GrainMotion<dim>> &motion);
+    write(const unsigned int                     step,
+          const double                           time,
+          const std::vector<GrainMotion<dim>>   &motion,
+          const typename GrainForces<dim>::Mean &forces);
 
   private:
     Statistics     row;

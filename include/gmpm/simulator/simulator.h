@@ -153,8 +153,10 @@ namespace gmpm
     Statistics                            statistics;
     std::unique_ptr<StatisticsFile>       statistics_file;
     std::unique_ptr<GrainStatistics<dim>> grain_statistics;
-    std::unique_ptr<VtuSeries>            particle_series;
-    std::unique_ptr<VtuSeries>            grid_series;
+    /** The contact and wall forces of the grain statistics. */
+    std::unique_ptr<GrainForces<dim>> grain_forces;
+    std::unique_ptr<VtuSeries>        particle_series;
+    std::unique_ptr<VtuSeries>        grid_series;
 
     double       time;
     unsigned int step;
