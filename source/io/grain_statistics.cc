@@ -1,4 +1,5 @@
 #include <gmpm/io/grain_statistics.h>
+#include <gmpm/io/tensor_names.h>
 
 namespace gmpm
 {
@@ -6,17 +7,9 @@ namespace gmpm
   {
     const char *axis[] = {"x", "y", "z"};
 
-    /** Names of the independent stress components in deal.II's order. */
-    std::vector<std::string>
-    stress_components(const unsigned int dim)
-    {
-      if (dim == 2)
-        return {"xx", "yy", "xy"};
-      return {"xx", "yy", "zz", "xy", "xz", "yz"};
-    }
-
+    template <int dim>
     Statistics
-    grain_entries(const unsigned int dim)
+    grain_entries()
     {
       Statistics entries;
       entries.declare("step", "", "time step number n");
@@ -52,8 +45,9 @@ namespace gmpm
                           "L = sum_p m_p (x_p - x_c) x v_p about the centre "
                           "of mass");
       entries.declare("volume", "m^3; m^2 in 2D", "V = sum_p V_p");
-      for (const std::string &component : stress_components(dim))
-        entries.declare("mean_stress_" + component,
+      for (const std::string &name :
+           symmetric_tensor_names<dim>("mean_stress_"))
+        entries.declare(name,
                         "Pa",
                         "sum_p V_p sigma_p / V, compression negative");
       for (unsigned int d = 0; d < dim; ++d)
@@ -77,7 +71,7 @@ namespace gmpm
   GrainStatistics<dim>::GrainStatistics(const std::string &filename,
                                         const unsigned int precision,
                                         const MPI_Comm     communicator)
-    : row(grain_entries(dim))
+    : row(grain_entries<dim>())
     , file(filename,
            row,
            precision,
@@ -125,10 +119,10 @@ namespace gmpm
             row.set(std::string("angular_momentum_") + axis[d],
                     m.angular_momentum[d]);
         row.set("volume", m.volume);
-        const std::vector<std::string> components = stress_components(dim);
-        for (unsigned int k = 0; k < components.size(); ++k)
-          row.set("mean_stress_" + components[k],
-                  m.mean_stress.access_raw_entry(k));
+        const std::vector<std::string> stress =
+          symmetric_tensor_names<dim>("mean_stress_");
+        for (unsigned int k = 0; k < stress.size(); ++k)
+          row.set(stress[k], m.mean_stress.access_raw_entry(k));
         for (unsigned int d = 0; d < dim; ++d)
           {
             row.set(std::string("contact_force_") + axis[d],

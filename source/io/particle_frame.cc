@@ -1,30 +1,11 @@
 #include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/io/particle_frame.h>
+#include <gmpm/io/tensor_names.h>
 
 #include <cmath>
 
 namespace gmpm
 {
-  namespace
-  {
-    template <int dim>
-    std::vector<std::string>
-    stress_names()
-    {
-      const char              *axis[] = {"x", "y", "z"};
-      std::vector<std::string> names(
-        SymmetricTensor<2, dim>::n_independent_components);
-      for (unsigned int k = 0; k < names.size(); ++k)
-        {
-          const TableIndices<2> ij =
-            SymmetricTensor<2, dim>::unrolled_to_component_indices(k);
-          names[k] = std::string("stress_") + axis[ij[0]] + axis[ij[1]];
-        }
-      return names;
-    }
-  } // namespace
-
-
   template <int dim>
   ParticleFrame<dim>::ParticleFrame(
     const MaterialPoints<dim>                              &points,
@@ -94,7 +75,7 @@ namespace gmpm
     std::vector<std::string> names = {"grain"};
     for (unsigned int d = 0; d < dim; ++d)
       names.emplace_back("velocity");
-    for (const std::string &s : stress_names<dim>())
+    for (const std::string &s : symmetric_tensor_names<dim>("stress_"))
       names.push_back(s);
     names.emplace_back("principal_stress_1");
     names.emplace_back("principal_stress_2");

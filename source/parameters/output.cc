@@ -48,19 +48,16 @@ namespace gmpm
           "Write grain statistics",
           "false",
           Patterns::Bool(),
-          "Also write grain_statistics in the output "
-          "directory: at every statistics row, one row per "
-          "grain with its mass (kg; kg/m in 2D), centre of "
-          "mass (m), centre-of-mass velocity (m/s) and "
-          "angular momentum about the centre of mass "
-          "(kg m^2/s; per unit depth in 2D), and in 2D its "
-          "moment of inertia (kg m^2/m) and mean angular "
-          "velocity L / I (rad/s), its volume (m^3; m^2 in "
-          "2D) and volume-averaged stress (Pa), from the "
-          "material points, and the mean force of the contact and of the wall "
-          "corrections on it since the previous row (N; N/m "
-          "in 2D; for a driven grain such as a piston, the "
-          "reaction of the grains it pushes).");
+          "Also write grain_statistics in the output directory: at every "
+          "statistics row, one row per grain with, from the material points, "
+          "its mass (kg; kg/m in 2D), centre of mass (m), centre-of-mass "
+          "velocity (m/s), angular momentum about the centre of mass "
+          "(kg m^2/s; per unit depth in 2D), in 2D its moment of inertia "
+          "(kg m^2/m) and mean angular velocity L / I (rad/s), its volume "
+          "(m^3; m^2 in 2D) and volume-averaged stress (Pa); and the mean "
+          "force of the contact and of the wall corrections on it since the "
+          "previous row (N; N/m in 2D; for a driven grain such as a piston, "
+          "the reaction of the grains it pushes).");
         prm.declare_entry("Statistics precision",
                           "10",
                           Patterns::Integer(3, 17),
