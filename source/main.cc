@@ -1,4 +1,5 @@
 #include <gmpm/parameters/run_parameters.h>
+#include <gmpm/simulator/interruption.h>
 #include <gmpm/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -12,6 +13,11 @@ namespace
   print_usage(std::ostream &out)
   {
     out << "Usage: gmpm FILE.prm          run the scene in FILE.prm\n"
+        << "       gmpm FILE.prm --resume CHECKPOINT\n"
+        << "                              continue the run of FILE.prm from "
+           "CHECKPOINT\n"
+        << "                              (output/<run>/checkpoint-NNNNNNN.h5)"
+           "\n"
         << "       gmpm --print-parameters  every parameter with default and "
            "documentation\n"
         << "       gmpm --help              this text and the parameters\n"
@@ -21,12 +27,15 @@ namespace
 
   template <int dim>
   void
-  run(const std::string &filename, const MPI_Comm communicator)
+  run(const std::string &filename,
+      const std::string &checkpoint,
+      const MPI_Comm     communicator)
   {
     gmpm::parameters::RunParameters<dim> parameters;
     parameters.read(filename);
     gmpm::Simulator<dim> simulator(parameters, communicator);
-    simulator.run();
+    gmpm::catch_interruptions();
+    simulator.run(checkpoint);
   }
 } // namespace
 
@@ -42,7 +51,9 @@ main(int argc, char *argv[])
   try
     {
       const std::string argument = argc > 1 ? argv[1] : "";
-      if (argc != 2 || argument == "--help" || argument == "-h")
+      const bool        resume =
+        argc == 4 && std::string(argv[2]) == "--resume" && argument[0] != '-';
+      if ((argc != 2 && !resume) || argument == "--help" || argument == "-h")
         {
           if (root)
             {
@@ -59,11 +70,18 @@ main(int argc, char *argv[])
           return 0;
         }
 
-      const auto layout = gmpm::parameters::FileLayout::read(argument);
+      const auto        layout = gmpm::parameters::FileLayout::read(argument);
+      const std::string checkpoint = resume ? argv[3] : "";
       if (layout.dimension == 2)
-        run<2>(argument, communicator);
+        run<2>(argument, checkpoint, communicator);
       else
-        run<3>(argument, communicator);
+        run<3>(argument, checkpoint, communicator);
+    }
+  catch (const gmpm::RunInterrupted &e)
+    {
+      if (root)
+        std::cerr << "\ngmpm: " << e.what() << std::endl;
+      return 128 + e.signal();
     }
   catch (const ExceptionBase &e)
     {

@@ -59,6 +59,13 @@ public:
     return at(rows.size() - 1, name);
   }
 
+  /** The column names, in file order. */
+  const std::vector<std::string> &
+  column_names() const
+  {
+    return names;
+  }
+
   /** Every row's value of column @p name. */
   std::vector<double>
   column(const std::string &name) const

@@ -2,6 +2,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -26,6 +27,7 @@ namespace gmpm
     : functions(grains.grains.size())
     , parameter_names(grains.grains.size())
     , velocities(grains.grains.size())
+    , attached_side(grains.grains.size(), 2 * dim)
   {
     for (unsigned int g = 0; g < grains.grains.size(); ++g)
       if (!grains.grains[g].prescribed_velocity.empty())
@@ -60,20 +62,48 @@ namespace gmpm
     const MPI_Comm comm =
       grains[0]->mass().get_partitioner()->get_mpi_communicator();
     Utilities::MPI::min(side_of, comm, side_of);
-
-    unsigned int n_attached = 0;
+    // A grain with a velocity of its own stays driven by it.
     for (unsigned int g = 0; g < grains.size(); ++g)
-      if (side_of[g] < 2 * dim && !functions[g])
+      if (functions[g])
+        side_of[g] = 2 * dim;
+    attach(side_of, boundary);
+    return grains.size() - std::count(side_of.begin(), side_of.end(), 2 * dim);
+  }
+
+
+  template <int dim>
+  void
+  PrescribedMotion<dim>::attach(const std::vector<unsigned int> &sides,
+                                const parameters::Boundary<dim> &boundary)
+  {
+    AssertDimension(sides.size(), functions.size());
+    for (unsigned int g = 0; g < sides.size(); ++g)
+      if (sides[g] < 2 * dim)
         {
           functions[g] = std::make_unique<FunctionParser<1>>(dim);
-          functions[g]->initialize("t", boundary.wall_velocity[side_of[g]], {});
-          parameter_names[g] =
-            "Boundary/" + parameters::Boundary<dim>::side_name(side_of[g]) +
-            " wall velocity";
-          ++n_attached;
+          functions[g]->initialize("t", boundary.wall_velocity[sides[g]], {});
+          parameter_names[g] = "Boundary/" +
+                               parameters::Boundary<dim>::side_name(sides[g]) +
+                               " wall velocity";
+          attached_side[g] = sides[g];
         }
     set_time(time);
-    return n_attached;
+  }
+
+
+  template <int dim>
+  const std::vector<unsigned int> &
+  PrescribedMotion<dim>::attached_sides() const
+  {
+    return attached_side;
+  }
+
+
+  template <int dim>
+  double
+  PrescribedMotion<dim>::current_time() const
+  {
+    return time;
   }
 
 

@@ -23,8 +23,9 @@ namespace gmpm
 
   template <int dim>
   void
-  Walls<dim>::set_time(const double time)
+  Walls<dim>::set_time(const double t)
   {
+    time = t;
     for (unsigned int side = 0; side < 2 * dim; ++side)
       for (unsigned int d = 0; d < dim; ++d)
         {
@@ -39,6 +40,14 @@ namespace gmpm
                         time,
                         velocity[side][d])));
         }
+  }
+
+
+  template <int dim>
+  double
+  Walls<dim>::current_time() const
+  {
+    return time;
   }
 
 

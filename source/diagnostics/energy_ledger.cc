@@ -9,6 +9,14 @@ namespace gmpm
   using namespace dealii;
 
   void
+  EnergyLedger::add(const EnergyLedger &other)
+  {
+    for (const auto term : Totals::terms)
+      local.*term += other.local.*term;
+  }
+
+
+  void
   EnergyLedger::add(const StepReport &report)
   {
     local.normal_work +=
@@ -30,24 +38,13 @@ namespace gmpm
   EnergyLedger::totals(const MPI_Comm communicator) const
   {
     // One reduction for all terms.
-    static constexpr double Totals::*terms[] = {
-      &Totals::normal_work,
-      &Totals::friction_dissipation,
-      &Totals::bond_work,
-      &Totals::theta_dissipation,
-      &Totals::lumped_mass_dissipation,
-      &Totals::plastic_dissipation,
-      &Totals::damping_dissipation,
-      &Totals::gravity_work,
-      &Totals::driven_grain_work,
-      &Totals::leapfrog_dissipation};
     std::vector<double> values;
-    for (const auto term : terms)
+    for (const auto term : Totals::terms)
       values.push_back(local.*term);
     Utilities::MPI::sum(values, communicator, values);
     Totals totals;
     for (unsigned int i = 0; i < values.size(); ++i)
-      totals.*terms[i] = values[i];
+      totals.*Totals::terms[i] = values[i];
     return totals;
   }
 

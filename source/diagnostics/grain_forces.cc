@@ -13,6 +13,24 @@ namespace gmpm
 
 
   template <int dim>
+  double
+  GrainForces<dim>::start() const
+  {
+    return window_start;
+  }
+
+
+  template <int dim>
+  void
+  GrainForces<dim>::add(const GrainForces &other)
+  {
+    AssertDimension(other.impulse.size(), impulse.size());
+    for (unsigned int i = 0; i < impulse.size(); ++i)
+      impulse[i] += other.impulse[i];
+  }
+
+
+  template <int dim>
   void
   GrainForces<dim>::add(const StepReport &report)
   {

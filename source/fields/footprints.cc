@@ -52,6 +52,27 @@ namespace gmpm
       for (auto &list : lists)
         std::sort(list.begin(), list.end());
     }
+
+
+    /** Rebuild grain rebuilt[r] on the owned cells @p footprint[r]. */
+    template <int dim>
+    void
+    build_footprints(const BackgroundGrid<dim>                     &grid,
+                     const GridNodes<dim>                          &grid_nodes,
+                     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+                     const std::vector<unsigned int>               &rebuilt,
+                     std::vector<std::vector<unsigned int>>        &footprint)
+    {
+      for (auto &cells : footprint)
+        std::sort(cells.begin(), cells.end());
+      if (Utilities::MPI::n_mpi_processes(
+            grid.triangulation().get_communicator()) > 1)
+        add_ghost_cells(grid.triangulation(), footprint);
+      std::vector<unsigned int> grid_to_grain(grid_nodes.n_local_nodes() * dim,
+                                              numbers::invalid_unsigned_int);
+      for (unsigned int r = 0; r < rebuilt.size(); ++r)
+        grains[rebuilt[r]]->rebuild(footprint[r], grid_to_grain);
+    }
   } // namespace
 
 
@@ -97,13 +118,22 @@ namespace gmpm
                                        footprint[r].end()),
                            footprint[r].end());
       }
-    if (parallel)
-      add_ghost_cells(grid.triangulation(), footprint);
+    build_footprints(grid, grid_nodes, grains, rebuilt, footprint);
+  }
 
-    std::vector<unsigned int> grid_to_grain(grid_nodes.n_local_nodes() * dim,
-                                            numbers::invalid_unsigned_int);
-    for (unsigned int r = 0; r < rebuilt.size(); ++r)
-      grains[rebuilt[r]]->rebuild(footprint[r], grid_to_grain);
+
+  template <int dim>
+  void
+  restore_footprints(const BackgroundGrid<dim>                     &grid,
+                     const GridNodes<dim>                          &grid_nodes,
+                     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+                     std::vector<std::vector<unsigned int>>         owned_cells)
+  {
+    AssertDimension(owned_cells.size(), grains.size());
+    std::vector<unsigned int> all(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      all[g] = g;
+    build_footprints(grid, grid_nodes, grains, all, owned_cells);
   }
 
 
@@ -113,6 +143,16 @@ namespace gmpm
                         std::vector<std::unique_ptr<GrainField<2>>> &,
                         const std::vector<bool> &,
                         const std::vector<std::vector<unsigned int>> &);
+  template void
+  restore_footprints<2>(const BackgroundGrid<2> &,
+                        const GridNodes<2> &,
+                        std::vector<std::unique_ptr<GrainField<2>>> &,
+                        std::vector<std::vector<unsigned int>>);
+  template void
+  restore_footprints<3>(const BackgroundGrid<3> &,
+                        const GridNodes<3> &,
+                        std::vector<std::unique_ptr<GrainField<3>>> &,
+                        std::vector<std::vector<unsigned int>>);
   template void
   rebuild_footprints<3>(const BackgroundGrid<3> &,
                         const GridNodes<3> &,

@@ -406,6 +406,14 @@ namespace gmpm
   }
 
 
+  template <int dim>
+  void
+  GrainField<dim>::set_rebuild_count(const unsigned int n)
+  {
+    rebuild_count = n;
+  }
+
+
   template class GrainField<2>;
   template class GrainField<3>;
 } // namespace gmpm

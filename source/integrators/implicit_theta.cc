@@ -137,6 +137,14 @@ namespace gmpm
   }
 
 
+  template <int dim>
+  void
+  ImplicitTheta<dim>::discard_reused_state()
+  {
+    preconditioner.invalidate();
+  }
+
+
   template class ImplicitTheta<2>;
   template class ImplicitTheta<3>;
 } // namespace gmpm

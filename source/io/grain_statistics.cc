@@ -68,16 +68,19 @@ namespace gmpm
 
 
   template <int dim>
-  GrainStatistics<dim>::GrainStatistics(const std::string &filename,
-                                        const unsigned int precision,
-                                        const MPI_Comm     communicator)
+  GrainStatistics<dim>::GrainStatistics(
+    const std::string                &filename,
+    const unsigned int                precision,
+    const MPI_Comm                    communicator,
+    const std::optional<unsigned int> continue_after_step)
     : row(grain_entries<dim>())
     , file(filename,
            row,
            precision,
            communicator,
            "gmpm grain statistics: one row per grain and recorded step "
-           "(positions as wrapped by periodic sides)")
+           "(positions as wrapped by periodic sides)",
+           continue_after_step)
   {}
 
 

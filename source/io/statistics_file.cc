@@ -4,48 +4,97 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iomanip>
+#include <sstream>
 
 namespace gmpm
 {
   using namespace dealii;
 
-  StatisticsFile::StatisticsFile(const std::string &filename,
-                                 const Statistics  &columns,
-                                 const unsigned int precision,
-                                 const MPI_Comm     communicator,
-                                 const std::string &title)
+  namespace
+  {
+    /** The '#' lines documenting each column, then the names. */
+    std::string
+    header_of(const Statistics &columns, const std::string &title)
+    {
+      std::ostringstream out;
+      out << "# " << title << "; columns:\n";
+      const std::vector<Statistics::Entry> &entries = columns.entries();
+      for (unsigned int c = 0; c < entries.size(); ++c)
+        {
+          out << "# " << std::setw(2) << c + 1 << ' ' << entries[c].name << ": "
+              << entries[c].documentation;
+          if (!entries[c].unit.empty())
+            out << " (" << entries[c].unit << ')';
+          out << '\n';
+        }
+      out << '#';
+      for (const Statistics::Entry &c : entries)
+        out << ' ' << c.name;
+      out << '\n';
+      return out.str();
+    }
+  } // namespace
+
+
+  StatisticsFile::StatisticsFile(
+    const std::string                &filename,
+    const Statistics                 &columns,
+    const unsigned int                precision,
+    const MPI_Comm                    communicator,
+    const std::string                &title,
+    const std::optional<unsigned int> continue_after_step)
     : filename(filename)
     , n_columns(columns.entries().size())
     , precision(precision)
     , communicator(communicator)
     , is_root(Utilities::MPI::this_mpi_process(communicator) == 0)
   {
-    if (is_root)
-      write_header(columns, title);
-    collective_check(is_root ? write_failure(out, filename) : "", communicator);
+    AssertThrow(columns.entries().front().name == "step", ExcInternalError());
+    collective_check(is_root ?
+                       open(header_of(columns, title), continue_after_step) :
+                       "",
+                     communicator);
   }
 
 
-  void
-  StatisticsFile::write_header(const Statistics  &columns,
-                               const std::string &title)
+  std::string
+  StatisticsFile::open(const std::string                &header,
+                       const std::optional<unsigned int> continue_after_step)
   {
-    out.open(filename);
-    out << "# " << title << "; columns:\n";
-    const std::vector<Statistics::Entry> &entries = columns.entries();
-    for (unsigned int c = 0; c < entries.size(); ++c)
+    if (!continue_after_step || !std::filesystem::exists(filename))
       {
-        out << "# " << std::setw(2) << c + 1 << ' ' << entries[c].name << ": "
-            << entries[c].documentation;
-        if (!entries[c].unit.empty())
-          out << " (" << entries[c].unit << ')';
-        out << '\n';
+        out.open(filename);
+        out << header << std::flush;
+        return write_failure(out, filename);
       }
-    out << '#';
-    for (const Statistics::Entry &c : entries)
-      out << ' ' << c.name;
-    out << '\n' << std::flush;
+    // The rows the resumed run repeats are dropped, via a temporary file.
+    std::ifstream in(filename);
+    std::string   line, old_header, rows;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] == '#')
+        old_header += line + '\n';
+      else if (!line.empty() &&
+               std::strtod(line.c_str(), nullptr) <= *continue_after_step)
+        rows += line + '\n';
+    if (old_header != header)
+      return "The statistics file <" + filename +
+             "> of the run to resume has other columns than this run "
+             "writes; move it away to start it afresh.";
+    {
+      std::ofstream kept(filename + ".tmp");
+      kept << header << rows << std::flush;
+      const std::string failure = write_failure(kept, filename + ".tmp");
+      if (!failure.empty())
+        return failure;
+    }
+    if (std::rename((filename + ".tmp").c_str(), filename.c_str()) != 0)
+      return "Cannot replace <" + filename + ">.";
+    out.open(filename, std::ios::app);
+    return write_failure(out, filename);
   }
 
 

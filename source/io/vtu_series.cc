@@ -18,6 +18,13 @@ namespace gmpm
   {}
 
 
+  unsigned int
+  VtuSeries::n_frames() const
+  {
+    return frames.size();
+  }
+
+
   template <int dim, int spacedim>
   void
   VtuSeries::write_frame(const DataOutInterface<dim, spacedim> &data,

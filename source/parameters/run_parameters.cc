@@ -3,6 +3,8 @@
 #include <gmpm/parameters/run_parameters.h>
 
 #include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -97,6 +99,7 @@ namespace gmpm
       Contact::declare_parameters(prm);
       Output::declare_parameters(prm);
       StressDiagnostics::declare_parameters(prm);
+      Checkpoint::declare_parameters(prm);
     }
 
 
@@ -115,6 +118,7 @@ namespace gmpm
       contact.parse_parameters(prm);
       output.parse_parameters(prm, filename);
       stress_diagnostics.parse_parameters(prm);
+      checkpoint.parse_parameters(prm);
       check_consistency();
       check_memory();
     }
@@ -179,6 +183,9 @@ namespace gmpm
       declare_parameters(prm, layout);
       prm.parse_input(filename);
       parse_parameters(prm, filename);
+      std::ostringstream flat;
+      prm.print_parameters(flat, ParameterHandler::OutputStyle::ShortPRM);
+      text = flat.str();
     }
 
 
@@ -230,6 +237,67 @@ namespace gmpm
                         grains.grains[h].describe() + ") at t = 0" +
                         (shift.norm() > 0 ? " across a periodic side." : "."));
         }
+    }
+
+
+    namespace
+    {
+      /** Subsection/Name -> value of a ShortPRM text. */
+      std::map<std::string, std::string>
+      entries_of(const std::string &text)
+      {
+        std::map<std::string, std::string> entries;
+        std::vector<std::string>           path;
+        std::istringstream                 in(text);
+        std::string                        line;
+        const auto                         trim = [](const std::string &s) {
+          const auto first = s.find_first_not_of(" \t");
+          const auto last  = s.find_last_not_of(" \t");
+          return first == std::string::npos ? std::string() :
+                                                                      s.substr(first, last - first + 1);
+        };
+        while (std::getline(in, line))
+          {
+            line = trim(line);
+            if (line.rfind("subsection ", 0) == 0)
+              path.push_back(trim(line.substr(11)));
+            else if (line == "end" && !path.empty())
+              path.pop_back();
+            else if (line.rfind("set ", 0) == 0)
+              {
+                const auto  equal = line.find('=');
+                std::string name;
+                for (const std::string &p : path)
+                  name += p + "/";
+                name += trim(line.substr(4, equal - 4));
+                entries[name] = trim(line.substr(equal + 1));
+              }
+          }
+        return entries;
+      }
+    } // namespace
+
+
+    std::vector<std::string>
+    parameter_differences(const std::string &before, const std::string &after)
+    {
+      const auto               a = entries_of(before), b = entries_of(after);
+      std::vector<std::string> differences;
+      const auto value = [](const std::map<std::string, std::string> &m,
+                            const std::string                        &name) {
+        const auto e = m.find(name);
+        return e == m.end() ? std::string("(none)") : e->second;
+      };
+      std::set<std::string> names;
+      for (const auto &e : a)
+        names.insert(e.first);
+      for (const auto &e : b)
+        names.insert(e.first);
+      for (const std::string &name : names)
+        if (value(a, name) != value(b, name))
+          differences.push_back(name + ": " + value(a, name) + " -> " +
+                                value(b, name));
+      return differences;
     }
 
 

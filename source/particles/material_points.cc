@@ -2,6 +2,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <map>
+
 namespace gmpm
 {
   template <int dim>
@@ -167,6 +169,89 @@ namespace gmpm
   {
     return Utilities::MPI::sum(n_lost_local,
                                grid.triangulation().get_communicator());
+  }
+
+
+  template <int dim>
+  unsigned int
+  MaterialPoints<dim>::n_checkpoint_columns() const
+  {
+    return 1 + 4 + 2 * dim + particle_handler.n_properties_per_particle();
+  }
+
+
+  template <int dim>
+  std::vector<double>
+  MaterialPoints<dim>::checkpoint_rows() const
+  {
+    std::vector<double> rows;
+    rows.reserve(particle_handler.n_locally_owned_particles() *
+                 n_checkpoint_columns());
+    for (const auto &particle : particle_handler)
+      {
+        rows.push_back(particle.get_id());
+        for (const unsigned int c :
+             particle.get_surrounding_cell()->id().template to_binary<dim>())
+          rows.push_back(c);
+        for (unsigned int d = 0; d < dim; ++d)
+          rows.push_back(particle.get_location()[d]);
+        for (unsigned int d = 0; d < dim; ++d)
+          rows.push_back(particle.get_reference_location()[d]);
+        for (const double q : particle.get_properties())
+          rows.push_back(q);
+      }
+    return rows;
+  }
+
+
+  template <int dim>
+  void
+  MaterialPoints<dim>::restore(const std::vector<double>  &rows,
+                               const types::particle_index n_lost)
+  {
+    using Cell = typename Triangulation<dim>::active_cell_iterator;
+    std::map<CellId::binary_type, Cell> owned;
+    for (const auto &cell : grid.triangulation().active_cell_iterators())
+      if (cell->is_locally_owned())
+        owned.emplace(cell->id().template to_binary<dim>(), cell);
+
+    particle_handler.clear_particles();
+    const unsigned int    n_columns = n_checkpoint_columns();
+    const unsigned int    n_rows    = rows.size() / n_columns;
+    types::particle_index n_found   = 0;
+    for (unsigned int r = 0; r < n_rows; ++r)
+      {
+        const double       *row = rows.data() + r * n_columns;
+        CellId::binary_type id;
+        for (unsigned int k = 0; k < id.size(); ++k)
+          id[k] = static_cast<unsigned int>(row[1 + k]);
+        const auto cell = owned.find(id);
+        if (cell == owned.end())
+          continue;
+        Point<dim> location, reference;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            location[d]  = row[5 + d];
+            reference[d] = row[5 + dim + d];
+          }
+        Particles::Particle<dim> particle(
+          location, reference, static_cast<types::particle_index>(row[0]));
+        auto it = particle_handler.insert_particle(particle, cell->second);
+        const double *properties = row + 5 + 2 * dim;
+        std::copy(properties,
+                  properties + particle_handler.n_properties_per_particle(),
+                  it->get_properties().begin());
+        ++n_found;
+      }
+    particle_handler.update_cached_numbers();
+    const MPI_Comm comm = grid.triangulation().get_communicator();
+    AssertThrow(Utilities::MPI::sum(n_found, comm) == n_rows,
+                ExcMessage("Only " +
+                           std::to_string(Utilities::MPI::sum(n_found, comm)) +
+                           " of the checkpoint's " + std::to_string(n_rows) +
+                           " points lie in cells of this grid: the "
+                           "checkpoint is of another geometry."));
+    n_lost_local = Utilities::MPI::this_mpi_process(comm) == 0 ? n_lost : 0;
   }
 
 

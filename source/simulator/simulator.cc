@@ -3,8 +3,10 @@
 #include <gmpm/integrators/implicit_theta.h>
 #include <gmpm/io/collective_check.h>
 #include <gmpm/io/grid_frame.h>
+#include <gmpm/io/output_directory.h>
 #include <gmpm/io/particle_frame.h>
 #include <gmpm/parameters/pattern_tools.h>
+#include <gmpm/simulator/interruption.h>
 #include <gmpm/simulator/run_statistics.h>
 #include <gmpm/simulator/simulator.h>
 
@@ -47,6 +49,13 @@ namespace gmpm
     , walls(parameters.boundary)
     , statistics(run_statistics(dim))
   {
+    const std::string &dir = prm.output.directory;
+    const bool         vtu = prm.output.output_interval > 0;
+    if (vtu && prm.output.write_particles)
+      particle_series =
+        std::make_unique<VtuSeries>(dir, "particles", communicator);
+    if (vtu && prm.output.write_grid)
+      grid_series = std::make_unique<VtuSeries>(dir, "grid", communicator);
     if (prm.time.integrator == parameters::Integrator::implicit_theta)
       integrator =
         std::make_unique<ImplicitTheta<dim>>(transfer,
@@ -346,9 +355,12 @@ namespace gmpm
 
   template <int dim>
   RunSummary
-  Simulator<dim>::run()
+  Simulator<dim>::run(const std::string &checkpoint)
   {
-    initialize();
+    if (checkpoint.empty())
+      initialize();
+    else
+      resume(checkpoint);
     while (advance())
       ;
     return finish();
@@ -381,61 +393,26 @@ namespace gmpm
         }
     }
     check_predicted_steps();
-
-    const std::string &dir = prm.output.directory;
-    std::string        failure;
-    if (Utilities::MPI::this_mpi_process(communicator) == 0)
-      try
-        {
-          std::filesystem::create_directories(dir);
-        }
-      catch (const std::filesystem::filesystem_error &e)
-        {
-          failure = "Cannot create the output directory <" + dir +
-                    "> ('Output/Directory'): " + e.code().message() + ".";
-        }
-    collective_check(failure, communicator);
-
-    statistics_file =
-      std::make_unique<StatisticsFile>(dir + "/" + prm.output.statistics_file,
-                                       statistics,
-                                       prm.output.statistics_precision,
-                                       communicator);
-    const bool vtu = prm.output.output_interval > 0;
-    if (vtu && prm.output.write_particles)
-      particle_series =
-        std::make_unique<VtuSeries>(dir, "particles", communicator);
-    if (vtu && prm.output.write_grid)
-      grid_series = std::make_unique<VtuSeries>(dir, "grid", communicator);
-
-    pcout << "gmpm: " << dim << "D, "
-          << grid.triangulation().n_global_active_cells() << " cells, "
-          << grains.size() << " grain(s), " << points.n_global_points()
-          << " material points, "
-          << Utilities::MPI::n_mpi_processes(communicator)
-          << " MPI rank(s); writing to " << dir << std::endl;
+    n_frames = 0;
+    open_output(std::nullopt);
 
     start                            = std::chrono::steady_clock::now();
     last_progress                    = start;
+    last_checkpoint                  = start;
     const EnergyBalance<dim> initial = energy_balance();
     initial_energy                   = initial.total();
     max_energy                       = 0;
     energy_scale                     = 0;
     ledger                           = EnergyLedger();
-    n_frames                         = 0;
     accumulated_histogram.reset();
-    if (prm.output.write_grain_statistics)
-      {
-        grain_statistics = std::make_unique<GrainStatistics<dim>>(
-          dir + "/grain_statistics",
-          prm.output.statistics_precision,
-          communicator);
-        grain_forces = std::make_unique<GrainForces<dim>>(grains.size(), 0.);
-      }
-    time = 0;
-    step = 0;
+    if (grain_statistics)
+      grain_forces = std::make_unique<GrainForces<dim>>(grains.size(), 0.);
+    time            = 0;
+    step            = 0;
+    first_step      = 0;
+    next_checkpoint = prm.checkpoint.interval;
     write_statistics(0., initial, StepReport());
-    if (vtu)
+    if (prm.output.output_interval > 0)
       {
         TimerOutput::Scope t(timer, "output");
         write_frames(0.);
@@ -453,6 +430,35 @@ namespace gmpm
                          0,
                          0};
     next_output = prm.output.output_interval;
+  }
+
+
+  template <int dim>
+  void
+  Simulator<dim>::open_output(const std::optional<unsigned int> resumed_step)
+  {
+    const std::string &dir = prm.output.directory;
+    prepare_output_directory(dir, n_frames, resumed_step, communicator);
+    statistics_file = std::make_unique<StatisticsFile>(
+      dir + "/" + prm.output.statistics_file,
+      statistics,
+      prm.output.statistics_precision,
+      communicator,
+      "gmpm statistics: one row per recorded step",
+      resumed_step);
+    if (prm.output.write_grain_statistics)
+      grain_statistics =
+        std::make_unique<GrainStatistics<dim>>(dir + "/grain_statistics",
+                                               prm.output.statistics_precision,
+                                               communicator,
+                                               resumed_step);
+
+    pcout << "gmpm: " << dim << "D, "
+          << grid.triangulation().n_global_active_cells() << " cells, "
+          << grains.size() << " grain(s), " << points.n_global_points()
+          << " material points, "
+          << Utilities::MPI::n_mpi_processes(communicator)
+          << " MPI rank(s); writing to " << dir << std::endl;
   }
 
 
@@ -515,8 +521,9 @@ namespace gmpm
             std::max(summary.max_relative_energy_change,
                      std::abs(e.total() - initial_energy) / energy_scale);
       }
-    if (prm.output.output_interval > 0 &&
-        (finished || time >= next_output - time_eps))
+    const bool frame_due = prm.output.output_interval > 0 &&
+                           (finished || time >= next_output - time_eps);
+    if (frame_due)
       {
         TimerOutput::Scope t(timer, "output");
         write_frames(time);
@@ -539,7 +546,59 @@ namespace gmpm
               << "  elapsed " << std::setprecision(3) << t << " s  left ~"
               << t * (end_time - time) / time << " s" << std::endl;
       }
+
+    const int signal = Utilities::MPI::max(caught_signal(), communicator);
+    if (checkpoint_due(finished, signal))
+      {
+        TimerOutput::Scope t(timer, "checkpoint");
+        write_checkpoint();
+      }
+    if (signal != 0)
+      {
+        // The output series ends with the state the run stopped in.
+        if (prm.output.output_interval > 0 && !frame_due)
+          {
+            TimerOutput::Scope t(timer, "output");
+            write_frames(time);
+          }
+        std::ostringstream message;
+        message << "Stopped by " << signal_name(signal) << " after step "
+                << step << " (t = " << time << " s); the checkpoint <"
+                << checkpoint_name(prm.output.directory, step)
+                << "> holds the state: continue with 'gmpm FILE.prm --resume "
+                << checkpoint_name(prm.output.directory, step) << "'.";
+        throw RunInterrupted(signal, message.str());
+      }
     return !finished;
+  }
+
+
+  template <int dim>
+  bool
+  Simulator<dim>::checkpoint_due(const bool finished, const int signal)
+  {
+    const parameters::Checkpoint &c        = prm.checkpoint;
+    const double                  time_eps = 1e-12 * prm.time.end_time;
+    bool                          due      = signal != 0;
+    if (c.interval > 0 && time >= next_checkpoint - time_eps)
+      {
+        due = true;
+        next_checkpoint =
+          c.interval * (std::floor((time + time_eps) / c.interval) + 1);
+      }
+    if (c.wall_time_interval > 0)
+      {
+        const auto now = std::chrono::steady_clock::now();
+        const int  late =
+          std::chrono::duration<double>(now - last_checkpoint).count() >=
+          c.wall_time_interval;
+        if (Utilities::MPI::max(late, communicator))
+          due = true;
+      }
+    // A finished run can be continued to a later end time.
+    if (finished && (c.interval > 0 || c.wall_time_interval > 0))
+      due = true;
+    return due;
   }
 
 
@@ -552,10 +611,11 @@ namespace gmpm
     summary.loop_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
         .count();
+    const double steps_run = step - first_step;
     pcout << "Finished: " << step << " steps to t = " << std::setprecision(6)
           << time
           << " s; max |E - E0|/E_s = " << summary.max_relative_energy_change
-          << "; " << double(summary.n_points) * step / summary.loop_seconds
+          << "; " << double(summary.n_points) * steps_run / summary.loop_seconds
           << " particle-steps/s; points lost through open sides: "
           << points.n_lost_points() << std::endl;
     if (prm.time.integrator == parameters::Integrator::implicit_theta)

@@ -8,6 +8,8 @@
 #include <gmpm/fields/grid_nodes.h>
 #include <gmpm/parameters/contact.h>
 
+#include <boost/serialization/set.hpp>
+#include <boost/serialization/utility.hpp>
 #include <memory>
 #include <set>
 #include <utility>
@@ -108,6 +110,14 @@ namespace gmpm
     /** Pairs whose bond has broken so far. */
     unsigned int
     n_debonded_pairs() const;
+
+    /** The bonds and their history (checkpoints). */
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &bonds &bonds_formed &n_debonded;
+    }
 
   private:
     struct Entry

@@ -51,6 +51,20 @@ namespace gmpm
     attach_to_walls(const std::vector<std::unique_ptr<GrainField<dim>>> &grains,
                     const parameters::Boundary<dim> &boundary);
 
+    /** The side each grain is attached to (2 dim: none). */
+    const std::vector<unsigned int> &
+    attached_sides() const;
+
+    /** Attach grain g to side @p sides[g] where it is < 2 dim (resuming
+     *  from a checkpoint; attach_to_walls() at t = 0 decides them). */
+    void
+    attach(const std::vector<unsigned int> &sides,
+           const parameters::Boundary<dim> &boundary);
+
+    /** The time of the last set_time() (s). */
+    double
+    current_time() const;
+
     bool
     is_driven(const unsigned int grain) const;
 
@@ -75,6 +89,7 @@ namespace gmpm
     /** The parameter each function comes from, for messages. */
     std::vector<std::string>    parameter_names;
     std::vector<Tensor<1, dim>> velocities;
+    std::vector<unsigned int>   attached_side;
   };
 } // namespace gmpm
 

@@ -44,6 +44,10 @@ namespace gmpm
     void
     set_time(const double time);
 
+    /** The time of the last set_time() (s). */
+    double
+    current_time() const;
+
     /** Largest wall speed |v_wall| (m/s) at the time of set_time(), over
      *  the sides that are walls; 0 without walls. */
     double
@@ -66,6 +70,7 @@ namespace gmpm
     const parameters::Boundary<dim>                        &boundary;
     std::array<std::unique_ptr<FunctionParser<1>>, 2 * dim> velocity_functions;
     std::array<Tensor<1, dim>, 2 * dim>                     velocity;
+    double                                                  time = 0;
   };
 } // namespace gmpm
 

@@ -22,6 +22,11 @@ namespace gmpm
     void
     add(const StepReport &report);
 
+    /** Add the sums of @p other (another rank's, resuming a checkpoint on
+     *  fewer ranks). */
+    void
+    add(const EnergyLedger &other);
+
     /** The sums over all ranks (collective), in J (J/m in 2D). */
     struct Totals
     {
@@ -49,10 +54,39 @@ namespace gmpm
       /** Every dissipation term together. */
       double
       dissipated() const;
+
+      /** Every term above. */
+      static constexpr double Totals::*terms[] = {
+        &Totals::normal_work,
+        &Totals::friction_dissipation,
+        &Totals::bond_work,
+        &Totals::theta_dissipation,
+        &Totals::lumped_mass_dissipation,
+        &Totals::plastic_dissipation,
+        &Totals::damping_dissipation,
+        &Totals::gravity_work,
+        &Totals::driven_grain_work,
+        &Totals::leapfrog_dissipation};
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        for (const auto term : terms)
+          archive &this->*term;
+      }
     };
 
     Totals
     totals(const MPI_Comm communicator) const;
+
+    /** This rank's sums (checkpoints). */
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &local;
+    }
 
   private:
     /** This rank's sums. */

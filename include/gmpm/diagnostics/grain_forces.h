@@ -5,6 +5,7 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <boost/serialization/vector.hpp>
 #include <mpi.h>
 #include <vector>
 
@@ -31,6 +32,11 @@ namespace gmpm
     void
     add(const StepReport &report);
 
+    /** Add the impulses of @p other's window (another rank's, resuming a
+     *  checkpoint on fewer ranks). */
+    void
+    add(const GrainForces &other);
+
     /** Mean forces on each grain (N; N/m in 2D). */
     struct Mean
     {
@@ -45,6 +51,18 @@ namespace gmpm
      */
     Mean
     take_mean(const double time, const MPI_Comm communicator);
+
+    /** When the open window started (s). */
+    double
+    start() const;
+
+    /** This rank's impulses in the open window (checkpoints). */
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &impulse;
+    }
 
   private:
     const unsigned int n_grains;

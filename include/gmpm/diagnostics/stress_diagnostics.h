@@ -6,6 +6,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <boost/serialization/vector.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -90,6 +91,15 @@ namespace gmpm
     write(const std::string &filename,
           const std::string &description,
           const MPI_Comm     communicator) const;
+
+    /** Every bin and sum (checkpoints). */
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &bin_width &threshold &area &overflow_area &total_area
+        &weighted_difference &area_above_threshold &max_difference &frames;
+    }
 
   private:
     double              bin_width;

@@ -27,6 +27,18 @@ namespace gmpm
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     const std::vector<bool>                       &rebuild,
     const std::vector<std::vector<unsigned int>>  &occupied_cells);
+
+  /**
+   * Set the footprint of every grain g to the locally owned active cells
+   * @p owned_cells[g] (any order; resuming from a checkpoint, which keeps
+   * the footprints as they were, halo and all). Collective.
+   */
+  template <int dim>
+  void
+  restore_footprints(const BackgroundGrid<dim>                     &grid,
+                     const GridNodes<dim>                          &grid_nodes,
+                     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+                     std::vector<std::vector<unsigned int>> owned_cells);
 } // namespace gmpm
 
 #endif

@@ -209,6 +209,10 @@ namespace gmpm
     unsigned int
     n_rebuilds() const;
 
+    /** Set the count of rebuilds (resuming from a checkpoint). */
+    void
+    set_rebuild_count(const unsigned int n);
+
   private:
     static constexpr unsigned int invalid =
       std::numeric_limits<unsigned int>::max();

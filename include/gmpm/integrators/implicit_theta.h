@@ -47,6 +47,9 @@ namespace gmpm
     StepReport
     step(const double time, const double dt, Grains &grains) override;
 
+    void
+    discard_reused_state() override;
+
   private:
     ParticleGridTransfer<dim>        &transfer;
     GrainContact<dim>                *contact;

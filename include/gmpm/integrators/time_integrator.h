@@ -77,6 +77,16 @@ namespace gmpm
 
     virtual ~TimeIntegrator() = default;
 
+    /**
+     * Forget what a step reuses from earlier steps (the implicit scheme's
+     * preconditioner), so that the next step depends on the particle state
+     * alone: done at every checkpoint, so that a resumed run repeats the
+     * steps of the uninterrupted one bit for bit.
+     */
+    virtual void
+    discard_reused_state()
+    {}
+
     /** Advance from @p time by @p dt, or by less if it must halve. */
     virtual StepReport
     step(const double time, const double dt, Grains &grains) = 0;

@@ -19,10 +19,12 @@ namespace gmpm
   class GrainStatistics
   {
   public:
-    /** Open @p filename on rank 0 and write the documented header. */
-    GrainStatistics(const std::string &filename,
-                    const unsigned int precision,
-                    const MPI_Comm     communicator);
+    /** Open @p filename on rank 0 and write the documented header; see
+     *  StatisticsFile for @p continue_after_step. */
+    GrainStatistics(const std::string                &filename,
+                    const unsigned int                precision,
+                    const MPI_Comm                    communicator,
+                    const std::optional<unsigned int> continue_after_step = {});
 
     /** The rows of step @p step at time @p time (s): the grains' motion
      *  and the mean forces on them since the previous rows. */

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <mpi.h>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,14 +24,17 @@ namespace gmpm
   public:
     /**
      * Open @p filename (rank 0) and write the header of @p columns.
-     * Collective.
+     * With @p continue_after_step (a resumed run), keep the header and the
+     * rows up to that step (the first column) of an existing file and
+     * append to it; rows of later steps, from the run that was interrupted,
+     * are dropped. Collective.
      */
-    StatisticsFile(
-      const std::string &filename,
-      const Statistics  &columns,
-      const unsigned int precision,
-      const MPI_Comm     communicator,
-      const std::string &title = "gmpm statistics: one row per recorded step");
+    StatisticsFile(const std::string                &filename,
+                   const Statistics                 &columns,
+                   const unsigned int                precision,
+                   const MPI_Comm                    communicator,
+                   const std::string                &title,
+                   const std::optional<unsigned int> continue_after_step = {});
 
     /**
      * One row: the values of @p row, which has the entries of the columns
@@ -40,9 +44,10 @@ namespace gmpm
     write_row(const Statistics &row);
 
   private:
-    /** Rank 0: open the file and write the header. */
-    void
-    write_header(const Statistics &columns, const std::string &title);
+    /** Rank 0: open the file and write @p header; the failure or "". */
+    std::string
+    open(const std::string                &header,
+         const std::optional<unsigned int> continue_after_step);
 
     const std::string  filename;
     const unsigned int n_columns;

@@ -3,6 +3,9 @@
 
 #include <deal.II/base/data_out_base.h>
 
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
 #include <mpi.h>
 #include <string>
 #include <utility>
@@ -30,6 +33,19 @@ namespace gmpm
     template <int dim, int spacedim>
     void
     write_frame(const DataOutInterface<dim, spacedim> &data, const double time);
+
+    /** Frames written so far. */
+    unsigned int
+    n_frames() const;
+
+    /** The frames listed so far (checkpoints: a resumed run continues the
+     *  record). */
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &frames;
+    }
 
   private:
     const std::string                           directory;

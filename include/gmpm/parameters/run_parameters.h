@@ -2,6 +2,7 @@
 #define gmpm_parameters_run_parameters_h
 
 #include <gmpm/parameters/boundary.h>
+#include <gmpm/parameters/checkpoint.h>
 #include <gmpm/parameters/contact.h>
 #include <gmpm/parameters/geometry.h>
 #include <gmpm/parameters/grains.h>
@@ -14,6 +15,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <vector>
 
 namespace gmpm
 {
@@ -46,8 +48,12 @@ namespace gmpm
       Contact              contact;
       Output               output;
       StressDiagnostics    stress_diagnostics;
+      Checkpoint           checkpoint;
       /** Material index of every grain. */
       std::vector<unsigned int> grain_material;
+      /** Every entry's value as read (ParameterHandler's ShortPRM style),
+       *  kept in checkpoints. */
+      std::string text;
       /** Refuse scenes estimated to need more memory (GiB; 0: physical). */
       double memory_limit;
 
@@ -69,6 +75,14 @@ namespace gmpm
       void
       check_memory() const;
     };
+
+    /**
+     * The entries whose values differ between two texts of
+     * RunParameters::text, as "Subsection/Name: old -> new" (a missing entry
+     * shows as "(none)").
+     */
+    std::vector<std::string>
+    parameter_differences(const std::string &before, const std::string &after);
 
     /** Print every parameter with default and documentation (dim = 2). */
     void

@@ -61,6 +61,28 @@ namespace gmpm
     types::particle_index
     n_lost_points() const;
 
+    /**
+     * Columns of a checkpoint row: particle id, the CellId of its cell
+     * (4 numbers), location (dim), reference location (dim), properties.
+     */
+    unsigned int
+    n_checkpoint_columns() const;
+
+    /** This rank's points as checkpoint rows, in the handler's order. */
+    std::vector<double>
+    checkpoint_rows() const;
+
+    /**
+     * Replace the points by those of @p rows (every rank's rows, as
+     * checkpoint_rows() wrote them) whose cell this rank owns, in the
+     * order of @p rows, so that a run on as many ranks iterates them as the
+     * checkpointed one did; @p n_lost is the count of n_lost_points().
+     * Collective; throws if a point's cell is not in the grid.
+     */
+    void
+    restore(const std::vector<double>  &rows,
+            const types::particle_index n_lost);
+
   private:
     const BackgroundGrid<dim>      &grid;
     Particles::ParticleHandler<dim> particle_handler;

@@ -24,6 +24,8 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace gmpm
@@ -62,9 +64,10 @@ namespace gmpm
     Simulator(const parameters::RunParameters<dim> &parameters,
               const MPI_Comm                        communicator);
 
-    /** initialize(), advance() until it returns false, finish(). */
+    /** initialize() or resume(@p checkpoint) if one is given, advance()
+     *  until it returns false, finish(). */
     RunSummary
-    run();
+    run(const std::string &checkpoint = "");
 
     /**
      * Create the output directory and files, transfer the initial state
@@ -72,6 +75,18 @@ namespace gmpm
      */
     void
     initialize();
+
+    /**
+     * Continue the run that wrote @p checkpoint (checkpoint-NNNNNNN.h5)
+     * instead of initialize(): its points (re-inserted by location, so the
+     * number of ranks may differ), footprints, bonds, attached grains,
+     * statistics sums and output series; the statistics files keep their
+     * rows up to the checkpoint's step and continue. The parameters may
+     * differ from the checkpointed run's where the scene's layout allows
+     * (e.g. a later End time); the differences are printed. Collective.
+     */
+    void
+    resume(const std::string &checkpoint);
 
     /** One time step with its statistics and output; false at the end. */
     bool
@@ -129,6 +144,33 @@ namespace gmpm
     write_statistics(const double              dt,
                      const EnergyBalance<dim> &energy,
                      const StepReport         &report);
+    /**
+     * Prepare the output directory and open the statistics files and VTU
+     * series; a resumed run continues those of @p resumed_step.
+     */
+    void
+    open_output(const std::optional<unsigned int> resumed_step);
+    /** Whether a checkpoint is due after this step (interval, wall time,
+     *  a caught signal, or the end of a checkpointing run); collective. */
+    bool
+    checkpoint_due(const bool finished, const int signal);
+    /** Write checkpoint-NNNNNNN.h5 of the current state. Collective. */
+    void
+    write_checkpoint();
+    /** The run's state other than points, footprints and the per-rank
+     *  sums (checkpoints). */
+    std::string
+    pack_state() const;
+    /** What unpack_state() reads for others to restore. */
+    struct UnpackedState
+    {
+      std::vector<unsigned int> footprint_rebuilds;
+      types::particle_index     n_lost_points;
+      /** Start of the grain forces' window (s). */
+      double window_start;
+    };
+    UnpackedState
+    unpack_state(const std::string &bytes);
 
     const parameters::RunParameters<dim> &prm;
     const MPI_Comm                        communicator;
@@ -173,7 +215,12 @@ namespace gmpm
     /** Histogram summed over the frames in the accumulation window. */
     std::unique_ptr<StressHistogram> accumulated_histogram;
     /** Upper bound on dt while it grows back after halvings (s). */
-    double                                time_step_limit;
+    double time_step_limit;
+    /** Simulated time of the next checkpoint (s). */
+    double next_checkpoint;
+    /** The step the run started (or resumed) from. */
+    unsigned int                          first_step;
+    std::chrono::steady_clock::time_point last_checkpoint;
     RunSummary                            summary;
     std::chrono::steady_clock::time_point start;
     std::chrono::steady_clock::time_point last_progress;
