@@ -27,7 +27,9 @@ for columns in 5 10 20; do
   sed -e "s/set Upper corner *= 7.03538290724796e-4, 6.4e-4/set Upper corner = $W, $H/" \
       -e "s/set Number of cells = 88, 80/set Number of cells = $nx, $ny/" \
       -e 's/set Integrator        = explicit/set Integrator = explicit\n  set Maximum number of steps = 300/' \
-      -e 's/set Output interval = 1e-6/set Output interval = 0\n  set Statistics interval = 1000000\n  set Progress interval = 0/' \
+      -e 's/set Output interval *= 1e-6/set Output interval = 0\n  set Progress interval = 0/' \
+      -e 's/set Statistics interval = 10$/set Statistics interval = 1000000/' \
+      -e 's/set Interval = 5e-6/set Interval = 0/' \
       "$top/prm/shear_cell.prm" > shear.prm
   : > times
   for ((i = 0; i < runs; ++i)); do

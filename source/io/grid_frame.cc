@@ -31,7 +31,7 @@ namespace gmpm
   template <int dim>
   void
   write_grid_frame(const GridNodes<dim> &nodes,
-                   VtuSeries            &series,
+                   FrameSeries          &series,
                    const double          time)
   {
     const auto           velocity = nodes.center_of_mass_velocity();
@@ -52,7 +52,7 @@ namespace gmpm
 
 
   template void
-  write_grid_frame<2>(const GridNodes<2> &, VtuSeries &, const double);
+  write_grid_frame<2>(const GridNodes<2> &, FrameSeries &, const double);
   template void
-  write_grid_frame<3>(const GridNodes<3> &, VtuSeries &, const double);
+  write_grid_frame<3>(const GridNodes<3> &, FrameSeries &, const double);
 } // namespace gmpm

@@ -20,7 +20,7 @@ namespace gmpm
     namespace fs = std::filesystem;
 
     const std::regex frame_file(
-      R"((particles|grid)-(\d+)(\.\d+)?\.(vtu|pvtu)|stress_histogram\.(\d+)\.txt)");
+      R"((particles|grid)-(\d+)(\.\d+)?\.(vtu|pvtu|h5)|stress_histogram\.(\d+)\.txt)");
     const std::regex checkpoint_file(R"(checkpoint-(\d+)\.h5(\.tmp)?)");
 
     /** The checkpoints of @p directory by step (a .tmp file is step -1). */

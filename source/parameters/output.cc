@@ -20,9 +20,18 @@ namespace gmpm
         prm.declare_entry("Output interval",
                           "0",
                           Patterns::Double(0),
-                          "Simulated time between VTU frames (s); the "
+                          "Simulated time between output frames (s); the "
                           "initial and final states are always written. 0 "
-                          "writes no VTU files.");
+                          "writes no frames.");
+        prm.declare_entry(
+          "Format",
+          "vtu",
+          Patterns::Selection("vtu|hdf5"),
+          "Files of the particle and grid frames. 'vtu': NAME-NNNNN.vtu (one "
+          "per rank and a .pvtu under MPI) listed in NAME.pvd. 'hdf5': "
+          "NAME-NNNNN.h5, one file per frame with every rank's data "
+          "(parallel HDF5), listed with the times in NAME.xdmf, which "
+          "ParaView opens as one series (XDMF reader).");
         prm.declare_entry("Write particles",
                           "true",
                           Patterns::Bool(),
@@ -85,6 +94,8 @@ namespace gmpm
           directory =
             "output/" + std::filesystem::path(parameter_file).stem().string();
         output_interval = prm.get_double("Output interval");
+        format =
+          prm.get("Format") == "hdf5" ? OutputFormat::hdf5 : OutputFormat::vtu;
         write_particles = prm.get_bool("Write particles");
         write_grid      = prm.get_bool("Write grid");
         statistics_file = prm.get("Statistics file");

@@ -33,7 +33,7 @@ namespace gmpm
 
     /** A vtu series' frames, or none if the run writes no such series. */
     void
-    save_series(OArchive &archive, const std::unique_ptr<VtuSeries> &series)
+    save_series(OArchive &archive, const std::unique_ptr<FrameSeries> &series)
     {
       const bool present = series != nullptr;
       archive << present;
@@ -42,14 +42,17 @@ namespace gmpm
     }
 
     void
-    load_series(IArchive &archive, const std::unique_ptr<VtuSeries> &series)
+    load_series(IArchive &archive, const std::unique_ptr<FrameSeries> &series)
     {
       bool present = false;
       archive >> present;
       if (present)
         {
           // A series this run no longer writes is read and dropped.
-          VtuSeries dropped("", "", MPI_COMM_SELF);
+          FrameSeries dropped("",
+                              "",
+                              parameters::OutputFormat::vtu,
+                              MPI_COMM_SELF);
           archive >> (series ? *series : dropped);
         }
     }
@@ -233,6 +236,7 @@ namespace gmpm
 
     const UnpackedState state = unpack_state(file.read_bytes("state"));
     first_step                = step;
+    start_time                = time;
     std::ostringstream at_end;
     at_end << "The checkpoint <" << checkpoint << "> is at t = " << time
            << " s, the end of the run ('Time integration/End time' = "

@@ -52,10 +52,15 @@ namespace gmpm
     const std::string &dir = prm.output.directory;
     const bool         vtu = prm.output.output_interval > 0;
     if (vtu && prm.output.write_particles)
-      particle_series =
-        std::make_unique<VtuSeries>(dir, "particles", communicator);
+      particle_series = std::make_unique<FrameSeries>(dir,
+                                                      "particles",
+                                                      prm.output.format,
+                                                      communicator);
     if (vtu && prm.output.write_grid)
-      grid_series = std::make_unique<VtuSeries>(dir, "grid", communicator);
+      grid_series = std::make_unique<FrameSeries>(dir,
+                                                  "grid",
+                                                  prm.output.format,
+                                                  communicator);
     if (prm.time.integrator == parameters::Integrator::implicit_theta)
       integrator =
         std::make_unique<ImplicitTheta<dim>>(transfer,
@@ -408,6 +413,7 @@ namespace gmpm
     if (grain_statistics)
       grain_forces = std::make_unique<GrainForces<dim>>(grains.size(), 0.);
     time            = 0;
+    start_time      = 0;
     step            = 0;
     first_step      = 0;
     next_checkpoint = prm.checkpoint.interval;
@@ -544,7 +550,8 @@ namespace gmpm
         pcout << "step " << step << "  t = " << std::setprecision(4) << time
               << " s  dt = " << dt << " s  E = " << summary.final_energy
               << "  elapsed " << std::setprecision(3) << t << " s  left ~"
-              << t * (end_time - time) / time << " s" << std::endl;
+              << t * (end_time - time) / (time - start_time) << " s"
+              << std::endl;
       }
 
     const int signal = Utilities::MPI::max(caught_signal(), communicator);

@@ -2,7 +2,7 @@
 #define gmpm_io_grid_frame_h
 
 #include <gmpm/fields/grid_nodes.h>
-#include <gmpm/io/vtu_series.h>
+#include <gmpm/io/frame_series.h>
 
 namespace gmpm
 {
@@ -14,7 +14,7 @@ namespace gmpm
   template <int dim>
   void
   write_grid_frame(const GridNodes<dim> &nodes,
-                   VtuSeries            &series,
+                   FrameSeries          &series,
                    const double          time);
 } // namespace gmpm
 

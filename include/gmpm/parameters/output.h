@@ -11,6 +11,13 @@ namespace gmpm
   {
     using namespace dealii;
 
+    /** Output/Format: the files of the particle and grid frames. */
+    enum class OutputFormat
+    {
+      vtu,
+      hdf5
+    };
+
     /** Subsection "Output". */
     struct Output
     {
@@ -18,6 +25,7 @@ namespace gmpm
       std::string directory;
       /** Simulated time between VTU frames (s); 0: no VTU output. */
       double       output_interval;
+      OutputFormat format;
       bool         write_particles;
       bool         write_grid;
       std::string  statistics_file;

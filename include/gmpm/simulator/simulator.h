@@ -11,9 +11,9 @@
 #include <gmpm/fields/grid_nodes.h>
 #include <gmpm/grid/background_grid.h>
 #include <gmpm/integrators/time_integrator.h>
+#include <gmpm/io/frame_series.h>
 #include <gmpm/io/grain_statistics.h>
 #include <gmpm/io/statistics_file.h>
-#include <gmpm/io/vtu_series.h>
 #include <gmpm/materials/material_model.h>
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/particles/material_points.h>
@@ -197,8 +197,8 @@ namespace gmpm
     std::unique_ptr<GrainStatistics<dim>> grain_statistics;
     /** The contact and wall forces of the grain statistics. */
     std::unique_ptr<GrainForces<dim>> grain_forces;
-    std::unique_ptr<VtuSeries>        particle_series;
-    std::unique_ptr<VtuSeries>        grid_series;
+    std::unique_ptr<FrameSeries>      particle_series;
+    std::unique_ptr<FrameSeries>      grid_series;
 
     double       time;
     unsigned int step;
@@ -218,8 +218,9 @@ namespace gmpm
     double time_step_limit;
     /** Simulated time of the next checkpoint (s). */
     double next_checkpoint;
-    /** The step the run started (or resumed) from. */
+    /** The step and time the run started (or resumed) from. */
     unsigned int                          first_step;
+    double                                start_time;
     std::chrono::steady_clock::time_point last_checkpoint;
     RunSummary                            summary;
     std::chrono::steady_clock::time_point start;

@@ -1,5 +1,5 @@
 #include <gmpm/io/collective_check.h>
-#include <gmpm/io/vtu_series.h>
+#include <gmpm/io/frame_series.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
@@ -9,17 +9,19 @@
 
 namespace gmpm
 {
-  VtuSeries::VtuSeries(const std::string &directory,
-                       const std::string &name,
-                       const MPI_Comm     communicator)
+  FrameSeries::FrameSeries(const std::string             &directory,
+                           const std::string             &name,
+                           const parameters::OutputFormat format,
+                           const MPI_Comm                 communicator)
     : directory(directory)
     , name(name)
+    , format(format)
     , communicator(communicator)
   {}
 
 
   unsigned int
-  VtuSeries::n_frames() const
+  FrameSeries::n_frames() const
   {
     return frames.size();
   }
@@ -27,13 +29,18 @@ namespace gmpm
 
   template <int dim, int spacedim>
   void
-  VtuSeries::write_frame(const DataOutInterface<dim, spacedim> &data,
-                         const double                           time)
+  FrameSeries::write_frame(const DataOutInterface<dim, spacedim> &data,
+                           const double                           time)
   {
     const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
     const unsigned int rank    = Utilities::MPI::this_mpi_process(communicator);
     const std::string  stem =
       name + "-" + Utilities::int_to_string(frames.size(), 5);
+    if (format == parameters::OutputFormat::hdf5)
+      {
+        write_hdf5_frame(data, stem + ".h5", time);
+        return;
+      }
 
     std::string record, failure;
     if (n_ranks == 1)
@@ -81,12 +88,36 @@ namespace gmpm
   }
 
 
+  template <int dim, int spacedim>
+  void
+  FrameSeries::write_hdf5_frame(const DataOutInterface<dim, spacedim> &data,
+                                const std::string                     &file,
+                                const double                           time)
+  {
+    DataOutBase::DataOutFilter filter(
+      DataOutBase::DataOutFilterFlags(false, true));
+    data.write_filtered_data(filter);
+    data.write_hdf5_parallel(filter, directory + "/" + file, communicator);
+    xdmf_entries.push_back(
+      data.create_xdmf_entry(filter, file, time, communicator));
+    frames.emplace_back(time, file);
+
+    const std::string xdmf = directory + "/" + name + ".xdmf";
+    data.write_xdmf_file(xdmf_entries, xdmf + ".tmp", communicator);
+    std::string failure;
+    if (Utilities::MPI::this_mpi_process(communicator) == 0 &&
+        std::rename((xdmf + ".tmp").c_str(), xdmf.c_str()) != 0)
+      failure = "Cannot write <" + xdmf + ">.";
+    collective_check(failure, communicator);
+  }
+
+
   template void
-  VtuSeries::write_frame<0, 2>(const DataOutInterface<0, 2> &, const double);
+  FrameSeries::write_frame<0, 2>(const DataOutInterface<0, 2> &, const double);
   template void
-  VtuSeries::write_frame<0, 3>(const DataOutInterface<0, 3> &, const double);
+  FrameSeries::write_frame<0, 3>(const DataOutInterface<0, 3> &, const double);
   template void
-  VtuSeries::write_frame<2, 2>(const DataOutInterface<2, 2> &, const double);
+  FrameSeries::write_frame<2, 2>(const DataOutInterface<2, 2> &, const double);
   template void
-  VtuSeries::write_frame<3, 3>(const DataOutInterface<3, 3> &, const double);
+  FrameSeries::write_frame<3, 3>(const DataOutInterface<3, 3> &, const double);
 } // namespace gmpm
