@@ -32,15 +32,15 @@ endforeach()
 
 # One library that the executable and every test link to.
 file(GLOB_RECURSE GMPM_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+  ${PROJECT_SOURCE_DIR}/source/*/*.cc)
 file(GLOB_RECURSE GMPM_HEADERS CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/include/gmpm/*.h)
+  ${PROJECT_SOURCE_DIR}/include/gmpm/*.h)
 add_library(gmpm_lib SHARED ${GMPM_SOURCES} ${GMPM_HEADERS})
 set_target_properties(gmpm_lib PROPERTIES OUTPUT_NAME gmpm)
-target_include_directories(gmpm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(gmpm_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 deal_ii_setup_target(gmpm_lib)
 
-add_executable(gmpm ${CMAKE_SOURCE_DIR}/source/main.cc)
+add_executable(gmpm ${PROJECT_SOURCE_DIR}/source/main.cc)
 target_link_libraries(gmpm gmpm_lib)
 deal_ii_setup_target(gmpm)
 

@@ -1,7 +1,7 @@
 # deal.II-style tests: name_NN.cc or name_NN.prm with name_NN[.mpirun=N].output
 set(TEST_LIBRARIES gmpm_lib)
 set(TEST_TARGET gmpm)
-include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+include_directories(${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 deal_ii_pickup_tests()
 
 # Build every test executable up front (scripts/test.sh does), so that
@@ -39,6 +39,6 @@ endforeach()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME tests/mutants_01
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutants_01.py
-          $<TARGET_FILE:gmpm> ${CMAKE_SOURCE_DIR}/prm --per-scene 4 --jobs 1)
+          $<TARGET_FILE:gmpm> ${PROJECT_SOURCE_DIR}/prm --per-scene 4 --jobs 1)
 # It runs for minutes on one core: start it first (COST) under ctest -j.
 set_tests_properties(tests/mutants_01 PROPERTIES TIMEOUT 1500 COST 10000)
