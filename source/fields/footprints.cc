@@ -5,6 +5,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
+#include <numeric>
 
 namespace gmpm
 {
@@ -54,7 +55,7 @@ namespace gmpm
     }
 
 
-    /** Rebuild grain rebuilt[r] on the owned cells @p footprint[r]. */
+    /** Rebuild grain rebuilt[r] on the sorted owned cells @p footprint[r]. */
     template <int dim>
     void
     build_footprints(const BackgroundGrid<dim>                     &grid,
@@ -63,8 +64,6 @@ namespace gmpm
                      const std::vector<unsigned int>               &rebuilt,
                      std::vector<std::vector<unsigned int>>        &footprint)
     {
-      for (auto &cells : footprint)
-        std::sort(cells.begin(), cells.end());
       if (Utilities::MPI::n_mpi_processes(
             grid.triangulation().get_communicator()) > 1)
         add_ghost_cells(grid.triangulation(), footprint);
@@ -130,9 +129,10 @@ namespace gmpm
                      std::vector<std::vector<unsigned int>>         owned_cells)
   {
     AssertDimension(owned_cells.size(), grains.size());
+    for (auto &cells : owned_cells)
+      std::sort(cells.begin(), cells.end());
     std::vector<unsigned int> all(grains.size());
-    for (unsigned int g = 0; g < grains.size(); ++g)
-      all[g] = g;
+    std::iota(all.begin(), all.end(), 0u);
     build_footprints(grid, grid_nodes, grains, all, owned_cells);
   }
 

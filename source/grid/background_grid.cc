@@ -108,6 +108,19 @@ namespace gmpm
 
 
   template <int dim>
+  std::map<CellId::binary_type, unsigned int>
+  BackgroundGrid<dim>::owned_cells_by_id() const
+  {
+    std::map<CellId::binary_type, unsigned int> owned;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        owned.emplace(cell->id().template to_binary<dim>(),
+                      cell->active_cell_index());
+    return owned;
+  }
+
+
+  template <int dim>
   bool
   BackgroundGrid<dim>::is_locally_owned(
     const unsigned int active_cell_index) const

@@ -201,15 +201,15 @@ namespace gmpm
 
   namespace
   {
-    /** The dataset @p name, checked to be of @p n_columns columns. */
-    std::vector<char>
+    /** The dataset @p name of elements T (HDF5 type @p type), checked to be
+     *  of @p n_columns columns (0: one-dimensional). */
+    template <typename T>
+    std::vector<T>
     read_dataset(const hid_t        file,
                  const std::string &name,
                  const hid_t        type,
-                 const std::size_t  type_size,
                  const unsigned int n_columns,
-                 const std::string &filename,
-                 hsize_t           &n_rows)
+                 const std::string &filename)
     {
       const std::string damaged = "The checkpoint <" + filename +
                                   "> has no readable dataset '" + name +
@@ -229,8 +229,7 @@ namespace gmpm
                              "> does not have the layout this run needs "
                              "(another scene, material state size or "
                              "dimension?)."));
-      n_rows = dims[0];
-      std::vector<char> data(n_rows * std::max(1u, n_columns) * type_size);
+      std::vector<T> data(dims[0] * std::max(1u, n_columns));
       AssertThrow(
         data.empty() ||
           H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) >=
@@ -283,26 +282,16 @@ namespace gmpm
   CheckpointReader::read_table(const std::string &name,
                                const unsigned int n_columns) const
   {
-    hsize_t                 n_rows = 0;
-    const std::vector<char> data   = read_dataset(file,
-                                                name,
-                                                H5T_NATIVE_DOUBLE,
-                                                sizeof(double),
-                                                n_columns,
-                                                filename,
-                                                n_rows);
-    std::vector<double>     rows(n_rows * n_columns);
-    std::copy(data.begin(), data.end(), reinterpret_cast<char *>(rows.data()));
-    return rows;
+    return read_dataset<double>(
+      file, name, H5T_NATIVE_DOUBLE, n_columns, filename);
   }
 
 
   std::string
   CheckpointReader::read_bytes(const std::string &name) const
   {
-    hsize_t                 n_rows = 0;
     const std::vector<char> data =
-      read_dataset(file, name, H5T_NATIVE_CHAR, 1, 0, filename, n_rows);
+      read_dataset<char>(file, name, H5T_NATIVE_CHAR, 0, filename);
     return std::string(data.begin(), data.end());
   }
 

@@ -20,13 +20,6 @@ namespace gmpm
   {}
 
 
-  unsigned int
-  FrameSeries::n_frames() const
-  {
-    return frames.size();
-  }
-
-
   template <int dim, int spacedim>
   void
   FrameSeries::write_frame(const DataOutInterface<dim, spacedim> &data,

@@ -2,8 +2,6 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <map>
-
 namespace gmpm
 {
   template <int dim>
@@ -209,12 +207,8 @@ namespace gmpm
   MaterialPoints<dim>::restore(const std::vector<double>  &rows,
                                const types::particle_index n_lost)
   {
-    using Cell = typename Triangulation<dim>::active_cell_iterator;
-    std::map<CellId::binary_type, Cell> owned;
-    for (const auto &cell : grid.triangulation().active_cell_iterators())
-      if (cell->is_locally_owned())
-        owned.emplace(cell->id().template to_binary<dim>(), cell);
-
+    const std::map<CellId::binary_type, unsigned int> owned =
+      grid.owned_cells_by_id();
     particle_handler.clear_particles();
     const unsigned int    n_columns = n_checkpoint_columns();
     const unsigned int    n_rows    = rows.size() / n_columns;
@@ -225,9 +219,10 @@ namespace gmpm
         CellId::binary_type id;
         for (unsigned int k = 0; k < id.size(); ++k)
           id[k] = static_cast<unsigned int>(row[1 + k]);
-        const auto cell = owned.find(id);
-        if (cell == owned.end())
+        if (owned.count(id) == 0)
           continue;
+        const typename Triangulation<dim>::active_cell_iterator cell =
+          grid.triangulation().create_cell_iterator(CellId(id));
         Point<dim> location, reference;
         for (unsigned int d = 0; d < dim; ++d)
           {
@@ -236,7 +231,7 @@ namespace gmpm
           }
         Particles::Particle<dim> particle(
           location, reference, static_cast<types::particle_index>(row[0]));
-        auto it = particle_handler.insert_particle(particle, cell->second);
+        auto          it = particle_handler.insert_particle(particle, cell);
         const double *properties = row + 5 + 2 * dim;
         std::copy(properties,
                   properties + particle_handler.n_properties_per_particle(),

@@ -70,10 +70,9 @@ namespace gmpm
       archive << n_grains << time << step << next_output << next_checkpoint
               << initial_energy << max_energy << energy_scale << n_frames
               << time_step_limit;
-      archive << summary.initial_energy << summary.max_relative_energy_change
-              << summary.newton_iterations << summary.linear_iterations
-              << summary.residual_evaluations << summary.preconditioner_builds
-              << summary.halvings;
+      archive << summary.max_relative_energy_change << summary.newton_iterations
+              << summary.linear_iterations << summary.residual_evaluations
+              << summary.preconditioner_builds << summary.halvings;
       const bool accumulating = accumulated_histogram != nullptr;
       archive << accumulating;
       if (accumulating)
@@ -116,7 +115,8 @@ namespace gmpm
     archive >> time >> step >> next_output >> next_checkpoint >>
       initial_energy >> max_energy >> energy_scale >> n_frames >>
       time_step_limit;
-    archive >> summary.initial_energy >> summary.max_relative_energy_change >>
+    summary.initial_energy = initial_energy;
+    archive >> summary.max_relative_energy_change >>
       summary.newton_iterations >> summary.linear_iterations >>
       summary.residual_evaluations >> summary.preconditioner_builds >>
       summary.halvings;
@@ -188,10 +188,8 @@ namespace gmpm
 
     std::vector<CellId::binary_type> cell_ids(
       grid.triangulation().n_active_cells());
-    for (const auto &cell : grid.triangulation().active_cell_iterators())
-      if (cell->is_locally_owned())
-        cell_ids[cell->active_cell_index()] =
-          cell->id().template to_binary<dim>();
+    for (const auto &[id, index] : grid.owned_cells_by_id())
+      cell_ids[index] = id;
     std::vector<double> footprints;
     for (unsigned int g = 0; g < grains.size(); ++g)
       for (const unsigned int c : grains[g]->owned_cells())
@@ -278,11 +276,8 @@ namespace gmpm
     points.restore(file.read_table("points", points.n_checkpoint_columns()),
                    state.n_lost_points);
 
-    std::map<CellId::binary_type, unsigned int> owned;
-    for (const auto &cell : grid.triangulation().active_cell_iterators())
-      if (cell->is_locally_owned())
-        owned.emplace(cell->id().template to_binary<dim>(),
-                      cell->active_cell_index());
+    const std::map<CellId::binary_type, unsigned int> owned =
+      grid.owned_cells_by_id();
     const std::vector<double> rows =
       file.read_table("footprints", footprint_columns);
     std::vector<std::vector<unsigned int>> footprints(grains.size());

@@ -554,8 +554,16 @@ namespace gmpm
               << std::endl;
       }
 
-    const int signal = Utilities::MPI::max(caught_signal(), communicator);
-    if (checkpoint_due(finished, signal))
+    // One reduction: a signal or a late wall clock on any rank.
+    const double since_checkpoint =
+      std::chrono::duration<double>(now - last_checkpoint).count();
+    std::vector<unsigned int> flags = {
+      static_cast<unsigned int>(caught_signal()),
+      prm.checkpoint.wall_time_interval > 0 &&
+        since_checkpoint >= prm.checkpoint.wall_time_interval};
+    Utilities::MPI::max(flags, communicator, flags);
+    const int signal = flags[0];
+    if (checkpoint_due(finished, signal, flags[1] != 0))
       {
         TimerOutput::Scope t(timer, "checkpoint");
         write_checkpoint();
@@ -582,25 +590,18 @@ namespace gmpm
 
   template <int dim>
   bool
-  Simulator<dim>::checkpoint_due(const bool finished, const int signal)
+  Simulator<dim>::checkpoint_due(const bool finished,
+                                 const int  signal,
+                                 const bool wall_time_up)
   {
     const parameters::Checkpoint &c        = prm.checkpoint;
     const double                  time_eps = 1e-12 * prm.time.end_time;
-    bool                          due      = signal != 0;
+    bool                          due      = signal != 0 || wall_time_up;
     if (c.interval > 0 && time >= next_checkpoint - time_eps)
       {
         due = true;
         next_checkpoint =
           c.interval * (std::floor((time + time_eps) / c.interval) + 1);
-      }
-    if (c.wall_time_interval > 0)
-      {
-        const auto now = std::chrono::steady_clock::now();
-        const int  late =
-          std::chrono::duration<double>(now - last_checkpoint).count() >=
-          c.wall_time_interval;
-        if (Utilities::MPI::max(late, communicator))
-          due = true;
       }
     // A finished run can be continued to a later end time.
     if (finished && (c.interval > 0 || c.wall_time_interval > 0))

@@ -11,6 +11,7 @@
 #include <deal.II/fe/mapping_cartesian.h>
 
 #include <array>
+#include <map>
 #include <mpi.h>
 #include <vector>
 
@@ -90,6 +91,13 @@ namespace gmpm
     /** Whether the cell @p active_cell_index is owned by this rank. */
     bool
     is_locally_owned(const unsigned int active_cell_index) const;
+
+    /**
+     * The active cell index of each locally owned cell by its CellId, which
+     * names a cell on any number of ranks (checkpoints).
+     */
+    std::map<CellId::binary_type, unsigned int>
+    owned_cells_by_id() const;
 
     /**
      * Probing colour of the grid node at @p vertex: nodes of one colour

@@ -42,10 +42,6 @@ namespace gmpm
     void
     write_frame(const DataOutInterface<dim, spacedim> &data, const double time);
 
-    /** Frames written so far. */
-    unsigned int
-    n_frames() const;
-
     /** The frames listed so far (checkpoints: a resumed run continues the
      *  record). */
     template <class Archive>

@@ -150,10 +150,13 @@ namespace gmpm
      */
     void
     open_output(const std::optional<unsigned int> resumed_step);
-    /** Whether a checkpoint is due after this step (interval, wall time,
-     *  a caught signal, or the end of a checkpointing run); collective. */
+    /** Whether a checkpoint is due after this step: its interval, the
+     *  wall time (@p wall_time_up), a caught @p signal, or the end of a
+     *  checkpointing run. */
     bool
-    checkpoint_due(const bool finished, const int signal);
+    checkpoint_due(const bool finished,
+                   const int  signal,
+                   const bool wall_time_up);
     /** Write checkpoint-NNNNNNN.h5 of the current state. Collective. */
     void
     write_checkpoint();
