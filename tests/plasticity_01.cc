@@ -13,6 +13,7 @@
 // sum sigma^(1/2) : de equals the stored energy plus the plastic work.
 // The update is side-effect free: same inputs, same bits, state unchanged.
 
+#include <gmpm/materials/linear_elastic.h>
 #include <gmpm/materials/von_mises_plasticity.h>
 
 #include "tests.h"
@@ -166,10 +167,11 @@ main()
           << check(gmpm::create_material_model<2>(
                      gmpm::parameters::Material{
                        "e",
-                       gmpm::parameters::MaterialModel::linear_elastic,
+                       "linear elastic",
                        1000.,
                        K,
-                       mu})
+                       mu,
+                       std::make_shared<gmpm::LinearElasticParameters>()})
                      ->n_state_variables() == 0)
           << std::endl;
 }

@@ -1,3 +1,4 @@
+#include <gmpm/contact/coulomb_friction.h>
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
 
@@ -70,9 +71,6 @@ namespace gmpm
                     LinearAlgebra::distributed::Vector<double> &momentum,
                     ContactDecisions                           *decisions) const
   {
-    const auto decide = [decisions](const bool computed) {
-      return decisions ? (*decisions)(computed) : computed;
-    };
     ContactLedger ledger;
     const auto   &mass = grain.mass();
     for (const auto &wall : grain.wall_dofs())
@@ -118,21 +116,15 @@ namespace gmpm
             if (!(inside < 0.5 * grain.cell_size()[normal_component]))
               continue;
           }
-        if (!decide(q_n > 0)) // Eq. (49)
+        if (!decide(decisions, q_n > 0)) // Eq. (49)
           continue;
         const double friction = boundary.wall_friction;
 
         const Tensor<1, dim> dp_normal = -q_n * n; // Eq. (51)
-        Tensor<1, dim>       dp_friction;
-        const Tensor<1, dim> q_t     = q - q_n * n;
-        const double         q_t_abs = q_t.norm();
-        if (friction > 0) // Eqs. (52)-(54): mu' = min(mu, slip / approach)
-          {
-            if (!decide(friction * q_n < q_t_abs))
-              dp_friction = -q_t;
-            else if (q_t_abs > 0)
-              dp_friction = -(friction * q_n) / q_t_abs * q_t;
-          }
+        const Tensor<1, dim> dp_friction =
+          (friction > 0) ?
+            coulomb_friction(q - q_n * n, friction * q_n, decisions) :
+            Tensor<1, dim>();
         const Tensor<1, dim> p_new = p + dp_normal + dp_friction;
         for (unsigned int d = 0; d < dim; ++d)
           {

@@ -1,4 +1,5 @@
 #include <gmpm/materials/linear_elastic.h>
+#include <gmpm/materials/material_registry.h>
 
 #include <cmath>
 
@@ -53,6 +54,25 @@ namespace gmpm
     // Plane strain: e_zz = 0, so sigma_zz = lambda tr(e).
     return embed_in_3d<dim>(stress, lambda * trace(strain));
   }
+
+
+  namespace
+  {
+    template <int dim>
+    std::unique_ptr<MaterialModel<dim>>
+    create(const parameters::Material &material)
+    {
+      return std::make_unique<LinearElastic<dim>>(material.bulk_modulus,
+                                                  material.shear_modulus,
+                                                  material.density);
+    }
+
+    const bool registered = register_material_model<LinearElasticParameters>(
+      "linear elastic",
+      "isotropic, small strain, Eq. (2) with constant T.",
+      &create<2>,
+      &create<3>);
+  } // namespace
 
 
   template class LinearElastic<2>;

@@ -1,6 +1,5 @@
-#include <gmpm/materials/linear_elastic.h>
 #include <gmpm/materials/material_model.h>
-#include <gmpm/materials/von_mises_plasticity.h>
+#include <gmpm/materials/material_registry.h>
 
 #include <algorithm>
 #include <cmath>
@@ -55,24 +54,12 @@ namespace gmpm
   std::unique_ptr<MaterialModel<dim>>
   create_material_model(const parameters::Material &material)
   {
-    switch (material.model)
-      {
-        case parameters::MaterialModel::linear_elastic:
-          return std::make_unique<LinearElastic<dim>>(material.bulk_modulus,
-                                                      material.shear_modulus,
-                                                      material.density);
-        case parameters::MaterialModel::elastic_plastic:
-        case parameters::MaterialModel::viscoplastic_binder:
-          return std::make_unique<VonMisesPlasticity<dim>>(
-            material.bulk_modulus,
-            material.shear_modulus,
-            material.density,
-            material.yield_stress,
-            material.hardening_modulus,
-            material.viscosity);
-      }
-    AssertThrow(false, ExcMessage("Unknown material model."));
-    return nullptr;
+    const RegisteredMaterialModel &model =
+      registered_material_model(material.model);
+    if constexpr (dim == 2)
+      return model.create_2d(material);
+    else
+      return model.create_3d(material);
   }
 
 

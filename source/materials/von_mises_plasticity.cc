@@ -1,4 +1,6 @@
+#include <gmpm/materials/material_registry.h>
 #include <gmpm/materials/von_mises_plasticity.h>
+#include <gmpm/parameters/pattern_tools.h>
 
 #include <cmath>
 
@@ -122,6 +124,109 @@ namespace gmpm
   {
     return state[eps_p_entry];
   }
+
+
+  void
+  VonMisesParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry("Yield stress",
+                      "3e8",
+                      Patterns::Double(),
+                      "Initial (uniaxial) yield stress sigma_y0 (Pa) of the "
+                      "plastic models: > 0 for 'elastic plastic', >= 0 for "
+                      "'viscoplastic binder' (0: a Maxwell fluid in "
+                      "shear). In plane strain |sigma_1 - sigma_2| <= "
+                      "2/sqrt(3) sigma_y.");
+    prm.declare_entry("Hardening modulus",
+                      "0",
+                      Patterns::Double(),
+                      "Linear isotropic hardening modulus H = d sigma_y / d "
+                      "eps_p (Pa), >= 0 (0: perfectly plastic); plastic "
+                      "models only.");
+    prm.declare_entry("Viscosity",
+                      "1e3",
+                      Patterns::Double(),
+                      "Viscosity eta (Pa s) of the 'viscoplastic binder', "
+                      "> 0: the overstress |s| - sqrt(2/3) sigma_y equals "
+                      "2 eta |de_pl/dt| and relaxes with the time constant "
+                      "eta / mu.");
+  }
+
+
+  void
+  VonMisesParameters::parse_parameters(ParameterHandler  &prm,
+                                       const std::string &path)
+  {
+    yield_stress      = prm.get_double("Yield stress");
+    hardening_modulus = prm.get_double("Hardening modulus");
+    parameters::require(yield_stress > 0,
+                        path + "/Yield stress",
+                        prm.get("Yield stress"),
+                        "the yield stress of an elastic plastic material "
+                        "must be > 0 Pa.");
+    parameters::require(hardening_modulus >= 0,
+                        path + "/Hardening modulus",
+                        prm.get("Hardening modulus"),
+                        "the hardening modulus must be >= 0 Pa.");
+  }
+
+
+  void
+  ViscoplasticBinderParameters::parse_parameters(ParameterHandler  &prm,
+                                                 const std::string &path)
+  {
+    yield_stress      = prm.get_double("Yield stress");
+    hardening_modulus = prm.get_double("Hardening modulus");
+    viscosity         = prm.get_double("Viscosity");
+    parameters::require(yield_stress >= 0,
+                        path + "/Yield stress",
+                        prm.get("Yield stress"),
+                        "the yield stress of a binder must be >= 0 Pa.");
+    parameters::require(hardening_modulus >= 0,
+                        path + "/Hardening modulus",
+                        prm.get("Hardening modulus"),
+                        "the hardening modulus must be >= 0 Pa.");
+    parameters::require(viscosity > 0,
+                        path + "/Viscosity",
+                        prm.get("Viscosity"),
+                        "the binder viscosity must be > 0 Pa s.");
+  }
+
+
+  namespace
+  {
+    template <int dim>
+    std::unique_ptr<MaterialModel<dim>>
+    create(const parameters::Material &material)
+    {
+      const auto &p = material.model_parameters_as<VonMisesParameters>();
+      return std::make_unique<VonMisesPlasticity<dim>>(material.bulk_modulus,
+                                                       material.shear_modulus,
+                                                       material.density,
+                                                       p.yield_stress,
+                                                       p.hardening_modulus,
+                                                       p.viscosity);
+    }
+
+    const bool elastic_plastic_registered =
+      register_material_model<VonMisesParameters>(
+        "elastic plastic",
+        "von Mises yield |s| = sqrt(2/3) sigma_y, radial return (5)-(6), "
+        "sigma_y = sigma_y0 + H eps_p with the equivalent plastic strain "
+        "eps_p; plane strain with sigma_zz tracked in 2D.",
+        &create<2>,
+        &create<3>);
+
+    const bool binder_registered =
+      register_material_model<ViscoplasticBinderParameters>(
+        "viscoplastic binder",
+        "the yield surface of 'elastic plastic' with a linear overstress "
+        "law (Bingham-Perzyna), |s| - sqrt(2/3) sigma_y = 2 eta "
+        "|de_pl/dt|; under fixed strain the overstress relaxes with the "
+        "time constant eta / mu.",
+        &create<2>,
+        &create<3>);
+  } // namespace
 
 
   template class VonMisesPlasticity<2>;

@@ -1,5 +1,8 @@
+#include <gmpm/materials/material_registry.h>
 #include <gmpm/parameters/materials.h>
 #include <gmpm/parameters/pattern_tools.h>
+
+#include <set>
 
 namespace gmpm
 {
@@ -12,21 +15,16 @@ namespace gmpm
                         "grain",
                         Patterns::Anything(),
                         "Name by which grains refer to this material.");
+      std::string names, help = "Constitutive model.";
+      for (const auto &[name, model] : registered_material_models())
+        {
+          names += (names.empty() ? "" : "|") + name;
+          help += " '" + name + "': " + model.description;
+        }
       prm.declare_entry("Model",
                         "linear elastic",
-                        Patterns::Selection(
-                          "linear elastic|elastic plastic|viscoplastic binder"),
-                        "Constitutive model. 'linear elastic': isotropic, "
-                        "small strain, Eq. (2) with constant T. 'elastic "
-                        "plastic': von Mises yield |s| = sqrt(2/3) sigma_y, "
-                        "radial return (5)-(6), sigma_y = sigma_y0 + H "
-                        "eps_p with the equivalent plastic strain eps_p; "
-                        "plane strain with sigma_zz tracked in 2D. "
-                        "'viscoplastic binder': the same yield surface with "
-                        "a linear overstress law (Bingham-Perzyna), "
-                        "|s| - sqrt(2/3) sigma_y = 2 eta |de_pl/dt|; under "
-                        "fixed strain the overstress relaxes with the time "
-                        "constant eta / mu.");
+                        Patterns::Selection(names),
+                        help);
       prm.declare_entry("Density",
                         "1000",
                         Patterns::Double(),
@@ -52,27 +50,10 @@ namespace gmpm
                         "0.3",
                         Patterns::Double(),
                         "Poisson's ratio nu (-), -1 < nu < 0.5.");
-      prm.declare_entry("Yield stress",
-                        "3e8",
-                        Patterns::Double(),
-                        "Initial (uniaxial) yield stress sigma_y0 (Pa) of the "
-                        "plastic models: > 0 for 'elastic plastic', >= 0 for "
-                        "'viscoplastic binder' (0: a Maxwell fluid in "
-                        "shear). In plane strain |sigma_1 - sigma_2| <= "
-                        "2/sqrt(3) sigma_y.");
-      prm.declare_entry("Hardening modulus",
-                        "0",
-                        Patterns::Double(),
-                        "Linear isotropic hardening modulus H = d sigma_y / d "
-                        "eps_p (Pa), >= 0 (0: perfectly plastic); plastic "
-                        "models only.");
-      prm.declare_entry("Viscosity",
-                        "1e3",
-                        Patterns::Double(),
-                        "Viscosity eta (Pa s) of the 'viscoplastic binder', "
-                        "> 0: the overstress |s| - sqrt(2/3) sigma_y equals "
-                        "2 eta |de_pl/dt| and relaxes with the time constant "
-                        "eta / mu.");
+      std::set<void (*)(ParameterHandler &)> declared;
+      for (const auto &[name, model] : registered_material_models())
+        if (declared.insert(model.declare_parameters).second)
+          model.declare_parameters(prm);
     }
 
 
@@ -81,11 +62,7 @@ namespace gmpm
     {
       name = prm.get("Name");
       require(!name.empty(), path + "/Name", name, "must not be empty.");
-      const std::string model_name = prm.get("Model");
-      model =
-        model_name == "linear elastic"  ? MaterialModel::linear_elastic :
-        model_name == "elastic plastic" ? MaterialModel::elastic_plastic :
-                                          MaterialModel::viscoplastic_binder;
+      model   = prm.get("Model");
       density = prm.get_double("Density");
       require(density > 0,
               path + "/Density",
@@ -119,33 +96,8 @@ namespace gmpm
           bulk_modulus  = E / (3 * (1 - 2 * nu));
           shear_modulus = E / (2 * (1 + nu));
         }
-      if (model == MaterialModel::linear_elastic)
-        return;
-      yield_stress      = prm.get_double("Yield stress");
-      hardening_modulus = prm.get_double("Hardening modulus");
-      if (model == MaterialModel::elastic_plastic)
-        require(yield_stress > 0,
-                path + "/Yield stress",
-                prm.get("Yield stress"),
-                "the yield stress of an elastic plastic material must be "
-                "> 0 Pa.");
-      else
-        require(yield_stress >= 0,
-                path + "/Yield stress",
-                prm.get("Yield stress"),
-                "the yield stress of a binder must be >= 0 Pa.");
-      require(hardening_modulus >= 0,
-              path + "/Hardening modulus",
-              prm.get("Hardening modulus"),
-              "the hardening modulus must be >= 0 Pa.");
-      if (model == MaterialModel::viscoplastic_binder)
-        {
-          viscosity = prm.get_double("Viscosity");
-          require(viscosity > 0,
-                  path + "/Viscosity",
-                  prm.get("Viscosity"),
-                  "the binder viscosity must be > 0 Pa s.");
-        }
+      model_parameters =
+        registered_material_model(model).parse_parameters(prm, path);
     }
 
 

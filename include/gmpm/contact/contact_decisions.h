@@ -57,6 +57,15 @@ namespace gmpm
     std::vector<bool> decisions;
     std::size_t       cursor = 0;
   };
+
+
+  /** The decision @p computed, recorded or replayed by @p decisions when
+   *  there are decisions to keep. */
+  inline bool
+  decide(ContactDecisions *decisions, const bool computed)
+  {
+    return decisions ? (*decisions)(computed) : computed;
+  }
 } // namespace gmpm
 
 #endif

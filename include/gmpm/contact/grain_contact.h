@@ -127,6 +127,87 @@ namespace gmpm
       unsigned int dof;
     };
 
+    /** One grain's share of a contact node and its corrections. */
+    struct GrainAtNode
+    {
+      double         m;
+      Tensor<1, dim> p;
+      /** The mass gradient n_g, Eq. (48). */
+      Tensor<1, dim> normal;
+      /** sum_p m_p s_ip (x_p - x_i) of the grain. */
+      Tensor<1, dim> offset;
+      Tensor<1, dim> dp_normal;
+      Tensor<1, dim> dp_friction;
+      Tensor<1, dim> dp_bond;
+    };
+
+    /** The grains at one contact node, entries [begin, end). */
+    struct NodeGroup
+    {
+      unsigned int             begin;
+      unsigned int             end;
+      std::vector<GrainAtNode> grains;
+      /** Total mass, mass-gradient sum and volume fraction (55). */
+      double         M;
+      Tensor<1, dim> normal_sum;
+      double         V_f;
+      /** The group's entry of a driven grain, or -1. */
+      int driver;
+      /** The centre-of-mass velocity (50), or the driver's. */
+      Tensor<1, dim> v_cm;
+    };
+
+    /** List the nodes where two or more grains have mass in entries,
+     *  sorted by node and grain. */
+    void
+    find_contact_nodes(const Grains &grains);
+
+    /** Whether a grain of entries [begin, end) owns its DoFs here. */
+    bool
+    owned_here(const Grains      &grains,
+               const unsigned int begin,
+               const unsigned int end) const;
+
+    /**
+     * Gather the masses, momenta, normals and volumes of the grains at the
+     * node of entries [begin, end) into group, and its centre-of-mass
+     * velocity: recorded as the @p group_index-th frozen velocity, or
+     * replayed from it, as @p evaluation asks.
+     */
+    void
+    gather(const Grains      &grains,
+           const unsigned int begin,
+           const unsigned int end,
+           const Evaluation   evaluation,
+           const unsigned int group_index);
+
+    /**
+     * The bond, normal (49)-(51) and friction (52)-(54) corrections of each
+     * grain of the group, before Eq. (11). Whether any grain is corrected.
+     */
+    bool
+    correct(const Grains     &grains,
+            const Evaluation  evaluation,
+            ContactDecisions *decisions);
+
+    /**
+     * Remove the group's net correction in proportion to mass, Eq. (11)
+     * (unless a driver takes it or the grains are decoupled), add the
+     * corrections to the owned momenta and book their impulse and work.
+     */
+    void
+    redistribute(Grains          &grains,
+                 const Evaluation evaluation,
+                 ContactLedger   &ledger);
+
+    /**
+     * The gap check: grain k's material at the node (its mean position)
+     * and that of the other grains there are less than one cell apart
+     * along @p n_g, the cell's extent in that direction.
+     */
+    bool
+    within_a_cell(const unsigned int k, const Tensor<1, dim> &n_g) const;
+
     /**
      * Bond the pairs of bondable materials that share a node at the start.
      * Collective.
@@ -171,6 +252,8 @@ namespace gmpm
     /** Scratch: grains with mass per grid node (zero between calls). */
     std::vector<unsigned int> grains_at_node;
     std::vector<Entry>        entries;
+    /** Scratch: the node group being corrected. */
+    NodeGroup group;
     /** Bonded pairs (smaller grain index first). */
     std::set<std::pair<unsigned int, unsigned int>> bonds;
     bool                                            bonds_formed = false;

@@ -5,6 +5,18 @@
 
 namespace gmpm
 {
+  /** The linear elastic model has no entries beyond the elastic constants
+   *  every material has. */
+  struct LinearElasticParameters : parameters::ModelParameters
+  {
+    static void
+    declare_parameters(ParameterHandler &)
+    {}
+    void
+    parse_parameters(ParameterHandler &, const std::string &)
+    {}
+  };
+
   /**
    * Isotropic linear elasticity, T = lambda I x I + 2 mu II with the Lame
    * constant lambda = K - 2 mu / 3. In 2D the strain is plane (e_zz = 0),

@@ -6,6 +6,35 @@
 namespace gmpm
 {
   /**
+   * The entries of the von Mises models ('elastic plastic') in their
+   * material's subsection: Yield stress, Hardening modulus.
+   */
+  struct VonMisesParameters : parameters::ModelParameters
+  {
+    /** Initial yield stress sigma_y0 (Pa). */
+    double yield_stress;
+    /** Linear isotropic hardening modulus H = d sigma_y / d eps_p (Pa). */
+    double hardening_modulus;
+    /** Binder viscosity eta (Pa s); zero for the rate-independent model. */
+    double viscosity = 0;
+
+    /** Declares the Viscosity of the binder too (one set of entries for
+     *  both models). */
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm, const std::string &path);
+  };
+
+  /** The entries of the 'viscoplastic binder': those of the von Mises
+   *  model, a yield stress that may be zero, and a Viscosity > 0. */
+  struct ViscoplasticBinderParameters : VonMisesParameters
+  {
+    void
+    parse_parameters(ParameterHandler &prm, const std::string &path);
+  };
+
+  /**
    * Isotropic linear elasticity with von Mises (J2) plasticity, Eqs. (5)-(6):
    * e = e_e + e_pl, de_pl/dt = (d lambda/dt) s / |s| with the deviatoric
    * stress s, and the yield surface |s| = sqrt(2/3) sigma_y(eps_p),

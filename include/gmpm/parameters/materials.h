@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,35 +16,47 @@ namespace gmpm
     /** Most materials of a scene ('Material N' subsections). */
     constexpr unsigned int max_materials = 1000;
 
-    /** Constitutive models a material can use (materials/ module). */
-    enum class MaterialModel
+    /**
+     * The entries a constitutive model declares for itself in its
+     * material's subsection: each model of the materials/ module derives
+     * its own, with a static declare_parameters(prm) and
+     * parse_parameters(prm, path) (materials/material_registry.h).
+     */
+    struct ModelParameters
     {
-      /** Eq. (2) with constant T. */
-      linear_elastic,
-      /** Von Mises yield, radial return (5)-(6), linear hardening. */
-      elastic_plastic,
-      /** Von Mises overstress with a viscosity (Bingham-Perzyna). */
-      viscoplastic_binder
+      virtual ~ModelParameters() = default;
     };
 
     /** One subsection "Materials/Material N". */
     struct Material
     {
-      std::string   name;
-      MaterialModel model;
+      std::string name;
+      /** The registered name of the constitutive model. */
+      std::string model;
       /** Mass density rho (kg/m^3). */
       double density;
       /** Bulk modulus K (Pa); the paper's "bulk modulus lambda", Eq. (121). */
       double bulk_modulus;
       /** Shear modulus mu (Pa). */
       double shear_modulus;
-      /** Initial yield stress sigma_y0 (Pa); plastic models only. */
-      double yield_stress = 0;
-      /** Linear isotropic hardening modulus H = d sigma_y / d eps_p (Pa). */
-      double hardening_modulus = 0;
-      /** Binder viscosity eta (Pa s); zero for rate-independent models. */
-      double viscosity = 0;
+      /** The model's own parameters. */
+      std::shared_ptr<const ModelParameters> model_parameters;
 
+      /** The model's parameters as the type @p Parameters its model parses. */
+      template <class Parameters>
+      const Parameters &
+      model_parameters_as() const
+      {
+        const auto *p =
+          dynamic_cast<const Parameters *>(model_parameters.get());
+        AssertThrow(p != nullptr,
+                    ExcMessage("Internal error: the material '" + name +
+                               "' has no parameters of its model '" + model +
+                               "'."));
+        return *p;
+      }
+
+      /** Declare the common entries and those of every registered model. */
       static void
       declare_parameters(ParameterHandler &prm);
       /** @p path names the subsection in error messages. */
