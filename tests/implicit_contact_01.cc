@@ -78,10 +78,15 @@ end
   const auto end = gmpm::measure_grain_motion(simulator.material_points(), 2);
   std::cerr << "max |p| / p_ball = " << max_p / p_ball
             << ", max E/E0 = " << max_E << std::endl;
-  // F_scale = V_char sum_p m_p = 2 p_ball, tol = 1e-6.
   deallog << "|total momentum| < tol F_scale every step: "
           << check(max_p < 1e-6 * 2 * p_ball) << std::endl;
   deallog << "E^n <= E^0 (1 + 1e-6): " << check(max_E <= 1 + 1e-6) << std::endl;
+  const double E_end = simulator.energy_balance().total();
+  deallog << "E_end / E^0 = " << std::setprecision(3) << E_end / E0
+          << std::endl;
+  deallog << "x-momentum at the end / at the start, balls 1 and 2: "
+          << end[0].momentum[0] / p_ball << ", " << -end[1].momentum[0] / p_ball
+          << std::endl;
   deallog << "balls rebound: "
           << check(end[0].momentum[0] < 0 && end[1].momentum[0] > 0)
           << std::endl;

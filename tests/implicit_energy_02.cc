@@ -36,10 +36,13 @@ main(int argc, char **argv)
   simulator.finish();
 
   const StatisticsTable statistics("implicit_energy_02/statistics");
-  const unsigned int    impacts = wall_impacts(statistics);
-  deallog << "wall impacts >= 3: " << check(impacts >= 3) << std::endl;
+  const unsigned int    impacts  = wall_impacts(statistics);
+  const double theta_dissipation = statistics.back("theta_dissipation");
+  deallog << "wall impacts: " << impacts << ", >= 3: " << check(impacts >= 3)
+          << std::endl;
   deallog << "E^n <= E^n-1 in every step: " << check(decreasing) << std::endl;
-  deallog << "energy lost: " << check(previous < E0) << std::endl;
-  deallog << "theta dissipation > 0: "
-          << check(statistics.back("theta_dissipation") > 0) << std::endl;
+  deallog << "E_end / E^0 = " << std::setprecision(4) << previous / E0
+          << ", energy lost: " << check(previous < E0) << std::endl;
+  deallog << "theta dissipation / E^0 = " << theta_dissipation / E0
+          << ", > 0: " << check(theta_dissipation > 0) << std::endl;
 }

@@ -42,11 +42,11 @@ main(int argc, char **argv)
         halved_shorter = halved_shorter && statistics.at(r, "dt") <=
                                              2.5 * dt_exp / std::pow(2, n);
     }
-  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-    std::cerr << "halvings " << halvings << std::endl;
   deallog << "reached the end time: "
           << check(std::abs(summary.end_time - 2.5e-7) < 1e-18) << std::endl;
-  deallog << "dt was halved: " << check(summary.halvings > 0) << std::endl;
+  deallog << "dt halvings: " << summary.halvings << " in "
+          << statistics.size() - 1
+          << " steps, halved: " << check(summary.halvings > 0) << std::endl;
   deallog << "statistics count the same halvings: "
           << check(halvings == summary.halvings) << std::endl;
   deallog << "every step converged: " << check(converged) << std::endl;

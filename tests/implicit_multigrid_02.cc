@@ -94,9 +94,8 @@ compare(const std::string &label, const std::string &scene)
                                                   "geometric multigrid",
                                                   "implicit_multigrid_02_gmg",
                                                   multigrid_converged);
-  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-    std::cerr << label << ": GMRES/Newton weighted Jacobi " << jacobi
-              << ", geometric multigrid " << multigrid << std::endl;
+  deallog << label << ": GMRES/Newton weighted Jacobi " << std::setprecision(3)
+          << jacobi << ", geometric multigrid " << multigrid << std::endl;
   deallog << label << ": every multigrid step converged, no halving: "
           << check(multigrid_converged) << std::endl;
   deallog << label << ": fewer GMRES iterations per Newton iteration: "

@@ -47,5 +47,9 @@ main(int argc, char **argv)
               << ", converged " << check(converged) << ", E bounded "
               << check(bounded) << ", ledger closes "
               << check(std::abs(balance) < 0.01) << std::endl;
+      deallog << title << ": E_end / E^0 = " << std::setprecision(4)
+              << statistics.back("total_energy") / E0 << ", GMRES/Newton "
+              << double(summary.linear_iterations) / summary.newton_iterations
+              << std::endl;
     }
 }

@@ -11,18 +11,9 @@
 //   residual by a factor below 0.2 per cycle (measured 0.17), and the
 //   factor does not grow from 32^2 to 128^2 cells.
 
-#include <gmpm/contact/prescribed_motion.h>
-#include <gmpm/contact/walls.h>
-#include <gmpm/fields/grain_field.h>
-#include <gmpm/fields/grid_nodes.h>
-#include <gmpm/grid/background_grid.h>
 #include <gmpm/integrators/theta_residual.h>
-#include <gmpm/materials/material_model.h>
-#include <gmpm/parameters/run_parameters.h>
-#include <gmpm/particles/material_points.h>
 #include <gmpm/solvers/multigrid.h>
 #include <gmpm/solvers/probed_jacobian.h>
-#include <gmpm/transfer/particle_grid_transfer.h>
 
 #include <EpetraExt_MatrixMatrix.h>
 #include <Epetra_CrsMatrix.h>
@@ -32,6 +23,7 @@
 
 #include "probed_operators.h"
 #include "scenes.h"
+#include "step_scene.h"
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
@@ -70,37 +62,16 @@ subsection Boundary
   set Wall friction coefficient = 10
 end
 )");
-    prm.read(name);
-    grid = std::make_unique<gmpm::BackgroundGrid<dim>>(
-      prm.geometry, MPI_COMM_WORLD, prm.boundary.periodic_directions());
-    grid_nodes = std::make_unique<gmpm::GridNodes<dim>>(*grid);
-    materials  = gmpm::create_material_models<dim>(prm.materials);
-    points     = std::make_unique<gmpm::MaterialPoints<dim>>(
-      *grid, gmpm::n_state_variables(materials));
-    points->seed(prm.grains, prm.materials, prm.grain_material);
-    grains.push_back(std::make_unique<gmpm::GrainField<dim>>(*grid,
-                                                             *grid_nodes,
-                                                             prm.boundary));
-    transfer = std::make_unique<gmpm::ParticleGridTransfer<dim>>(
-      *grid, *grid_nodes, *points, materials, prm.grain_material);
-    prescribed = std::make_unique<gmpm::PrescribedMotion<dim>>(prm.grains);
-    walls      = std::make_unique<gmpm::Walls<dim>>(prm.boundary);
-    transfer->locate(grains);
-    transfer->particles_to_grid(
-      grains, gmpm::ParticleGridTransfer<dim>::ContactFields::none);
-    const double dt =
-      25 * 0.25 * grid->cell_size()[0] / materials[0]->wave_speed();
-    residual =
-      std::make_unique<gmpm::ThetaResidual<dim>>(*transfer,
-                                                 nullptr,
-                                                 *walls,
-                                                 *prescribed,
-                                                 gmpm::BodyForce<dim>(prm.time),
-                                                 *grid,
-                                                 grains,
-                                                 dt,
-                                                 0.5);
-    x = residual->initial_guess();
+    scene =
+      std::make_unique<StepScene<dim>>(name,
+                                       StepScene<dim>::ContactFields::none);
+    const double dt = 25 * 0.25 * scene->grid.cell_size()[0] /
+                      scene->materials[0]->wave_speed();
+    residual = std::make_unique<gmpm::ThetaResidual<dim>>(scene->context,
+                                                          scene->grains,
+                                                          dt,
+                                                          0.5);
+    x        = residual->initial_guess();
     F0.resize(x.size());
     residual->residual(x.data(), F0.data(), NonlinearSystem::Residual::newton);
     residual->residual(x.data(),
@@ -110,23 +81,15 @@ end
       *residual,
       x,
       F0,
-      prm.implicit_solver.perturbation,
-      prm.implicit_solver.characteristic_velocity,
+      scene->prm.implicit_solver.perturbation,
+      scene->prm.implicit_solver.characteristic_velocity,
       MPI_COMM_WORLD);
   }
 
-  gmpm::parameters::RunParameters<dim>                   prm;
-  std::unique_ptr<gmpm::BackgroundGrid<dim>>             grid;
-  std::unique_ptr<gmpm::GridNodes<dim>>                  grid_nodes;
-  std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>> materials;
-  std::unique_ptr<gmpm::MaterialPoints<dim>>             points;
-  std::vector<std::unique_ptr<gmpm::GrainField<dim>>>    grains;
-  std::unique_ptr<gmpm::ParticleGridTransfer<dim>>       transfer;
-  std::unique_ptr<gmpm::PrescribedMotion<dim>>           prescribed;
-  std::unique_ptr<gmpm::Walls<dim>>                      walls;
-  std::unique_ptr<gmpm::ThetaResidual<dim>>              residual;
-  std::vector<double>                                    x, F0;
-  std::unique_ptr<gmpm::solvers::ProbedJacobian>         jacobian;
+  std::unique_ptr<StepScene<dim>>                scene;
+  std::unique_ptr<gmpm::ThetaResidual<dim>>      residual;
+  std::vector<double>                            x, F0;
+  std::unique_ptr<gmpm::solvers::ProbedJacobian> jacobian;
 };
 
 
@@ -171,8 +134,8 @@ main(int argc, char **argv)
   const double              eps = gmpm::solvers::finite_difference_step(
     block.x,
     r,
-    block.prm.implicit_solver.perturbation,
-    block.prm.implicit_solver.characteristic_velocity,
+    block.scene->prm.implicit_solver.perturbation,
+    block.scene->prm.implicit_solver.characteristic_velocity,
     MPI_COMM_WORLD);
   std::vector<double> shifted(n), F(n), Jr, difference(n);
   for (unsigned int i = 0; i < n; ++i)

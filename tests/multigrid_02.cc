@@ -21,19 +21,9 @@
 //   the row of node 31, and the error was 8 %): the coupling through the
 //   periodic images of the nodes.
 
-#include <gmpm/contact/grain_contact.h>
-#include <gmpm/contact/prescribed_motion.h>
-#include <gmpm/contact/walls.h>
-#include <gmpm/fields/grain_field.h>
-#include <gmpm/fields/grid_nodes.h>
-#include <gmpm/grid/background_grid.h>
 #include <gmpm/integrators/theta_residual.h>
-#include <gmpm/materials/material_model.h>
-#include <gmpm/parameters/run_parameters.h>
-#include <gmpm/particles/material_points.h>
 #include <gmpm/solvers/multigrid.h>
 #include <gmpm/solvers/probed_jacobian.h>
-#include <gmpm/transfer/particle_grid_transfer.h>
 
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_Map.h>
@@ -42,6 +32,7 @@
 
 #include "probed_operators.h"
 #include "scenes.h"
+#include "step_scene.h"
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
@@ -59,44 +50,13 @@ struct TwoGrains
   {
     const std::string name = "multigrid_02.prm";
     write_file(name, text);
-    prm.read(name);
-    grid = std::make_unique<gmpm::BackgroundGrid<dim>>(
-      prm.geometry, MPI_COMM_WORLD, prm.boundary.periodic_directions());
-    grid_nodes = std::make_unique<gmpm::GridNodes<dim>>(*grid);
-    materials  = gmpm::create_material_models<dim>(prm.materials);
-    points     = std::make_unique<gmpm::MaterialPoints<dim>>(
-      *grid, gmpm::n_state_variables(materials));
-    points->seed(prm.grains, prm.materials, prm.grain_material);
-    for (unsigned int g = 0; g < 2; ++g)
-      grains.push_back(std::make_unique<gmpm::GrainField<dim>>(
-        *grid, *grid_nodes, prm.boundary, true));
-    transfer = std::make_unique<gmpm::ParticleGridTransfer<dim>>(
-      *grid, *grid_nodes, *points, materials, prm.grain_material);
-    prescribed = std::make_unique<gmpm::PrescribedMotion<dim>>(prm.grains);
-    contact    = std::make_unique<gmpm::GrainContact<dim>>(*grid_nodes,
-                                                        prm.contact,
-                                                        prm.grain_material,
-                                                        *prescribed);
-    walls      = std::make_unique<gmpm::Walls<dim>>(prm.boundary);
-    transfer->locate(grains);
-    transfer->particles_to_grid(
-      grains, gmpm::ParticleGridTransfer<dim>::ContactFields::normals);
-    double wave_speed = 0;
-    for (const auto &material : materials)
-      wave_speed = std::max(wave_speed, material->wave_speed());
-    dt = factor * 0.25 * grid->cell_size()[0] / wave_speed;
+    scene =
+      std::make_unique<StepScene<dim>>(name,
+                                       StepScene<dim>::ContactFields::normals);
+    dt = factor * 0.25 * scene->grid.cell_size()[0] / scene->max_wave_speed();
     for (const Coupling coupling : {Coupling::per_grain, Coupling::contact})
       residual.push_back(std::make_unique<gmpm::ThetaResidual<dim>>(
-        *transfer,
-        contact.get(),
-        *walls,
-        *prescribed,
-        gmpm::BodyForce<dim>(prm.time),
-        *grid,
-        grains,
-        dt,
-        0.5,
-        coupling));
+        scene->context, scene->grains, dt, 0.5, coupling));
     x = residual[0]->initial_guess();
     F.resize(x.size());
     for (unsigned int c = 0; c < 2; ++c)
@@ -112,8 +72,8 @@ struct TwoGrains
           *residual[c],
           x,
           F0,
-          prm.implicit_solver.perturbation,
-          prm.implicit_solver.characteristic_velocity,
+          scene->prm.implicit_solver.perturbation,
+          scene->prm.implicit_solver.characteristic_velocity,
           MPI_COMM_WORLD));
       }
   }
@@ -125,8 +85,8 @@ struct TwoGrains
     const double eps = gmpm::solvers::finite_difference_step(
       x,
       r,
-      prm.implicit_solver.perturbation,
-      prm.implicit_solver.characteristic_velocity,
+      scene->prm.implicit_solver.perturbation,
+      scene->prm.implicit_solver.characteristic_velocity,
       MPI_COMM_WORLD);
     std::vector<double> shifted(x.size()), Fr(x.size()), Jr(x.size());
     for (unsigned int i = 0; i < x.size(); ++i)
@@ -139,16 +99,7 @@ struct TwoGrains
     return Jr;
   }
 
-  gmpm::parameters::RunParameters<dim>                        prm;
-  std::unique_ptr<gmpm::BackgroundGrid<dim>>                  grid;
-  std::unique_ptr<gmpm::GridNodes<dim>>                       grid_nodes;
-  std::vector<std::unique_ptr<gmpm::MaterialModel<dim>>>      materials;
-  std::unique_ptr<gmpm::MaterialPoints<dim>>                  points;
-  std::vector<std::unique_ptr<gmpm::GrainField<dim>>>         grains;
-  std::unique_ptr<gmpm::ParticleGridTransfer<dim>>            transfer;
-  std::unique_ptr<gmpm::PrescribedMotion<dim>>                prescribed;
-  std::unique_ptr<gmpm::GrainContact<dim>>                    contact;
-  std::unique_ptr<gmpm::Walls<dim>>                           walls;
+  std::unique_ptr<StepScene<dim>>                             scene;
   double                                                      dt = 0;
   std::vector<std::unique_ptr<gmpm::ThetaResidual<dim>>>      residual;
   std::vector<double>                                         x, F;

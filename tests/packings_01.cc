@@ -180,8 +180,7 @@ end
     prm.read("packings_01.prm");
     deallog << "prm: " << prm.grains.grains.size()
             << " grains, the listed box first: "
-            << check(prm.grains.grains[0].shape ==
-                       gmpm::parameters::GrainShape::box &&
+            << check(prm.grains.grains[0].shape == gmpm::GrainShape::box &&
                      prm.grains.grains[1].velocity[1] == -1)
             << std::endl;
   }

@@ -1,7 +1,8 @@
 // The rebounding grain of Section 8.3 (HMX, -100 m/s, impact stress
 // rho c v = 0.64 GPa) made of von Mises grains with sigma_y = 300 MPa,
-// to 1 us (one wall impact: the grain loses about 80 % of its energy to
-// plastic work and rebounds slowly), implicit (theta = 1/2, 2.5 dt_exp,
+// to 1 us (one wall impact: the grain loses 81 % (implicit) or 92 %
+// (explicit) of its energy to plastic work, within 0.05 E^0, and rebounds
+// slowly), implicit (theta = 1/2, 2.5 dt_exp,
 // weighted Jacobi) and explicit (CFL 0.25). In both: the grain yields (plastic
 // dissipation > 0), the plastic dissipation of Eq. (83) never decreases
 // from one statistics row to the next, and no point's in-plane principal
@@ -60,8 +61,12 @@ namespace
                      statistics.at(0, "momentum_x") < 0 &&
                      statistics.back("momentum_x") > 0)
             << std::endl;
-    deallog << integrator << ": plastic dissipation > 1e-3 E^0: "
-            << check(plastic > 1e-3 * E0)
+    // Measured 0.814 (implicit) and 0.921 (explicit): within 0.05 E^0.
+    const double expected = (integrator == "implicit") ? 0.814 : 0.921;
+    deallog << integrator
+            << ": plastic dissipation / E^0 = " << std::setprecision(3)
+            << plastic / E0 << ", within 0.05 of " << expected << ": "
+            << check(std::abs(plastic / E0 - expected) < 0.05)
             << ", never decreases: " << check(monotone) << std::endl;
     deallog << integrator
             << ": sigma_1 - sigma_2 <= 2/sqrt(3) sigma_y: " << check(bounded)

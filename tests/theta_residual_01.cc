@@ -10,20 +10,11 @@
 //   by the finite-difference truncation of the mildly nonlinear volume
 //   update (39), bounded here by 1e-6 of the largest entry.
 
-#include <gmpm/contact/grain_contact.h>
-#include <gmpm/contact/prescribed_motion.h>
-#include <gmpm/contact/walls.h>
-#include <gmpm/fields/grain_field.h>
-#include <gmpm/fields/grid_nodes.h>
-#include <gmpm/grid/background_grid.h>
 #include <gmpm/integrators/theta_residual.h>
-#include <gmpm/materials/material_model.h>
-#include <gmpm/parameters/run_parameters.h>
-#include <gmpm/particles/material_points.h>
 #include <gmpm/particles/point_properties.h>
 #include <gmpm/solvers/nonlinear_system.h>
-#include <gmpm/transfer/particle_grid_transfer.h>
 
+#include "step_scene.h"
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
@@ -161,43 +152,14 @@ subsection Contact
   set Friction coefficient = 0.3
 end
 )");
-  gmpm::parameters::RunParameters<dim> prm;
-  prm.read("theta_residual_01.prm");
-
-  gmpm::BackgroundGrid<dim> grid(prm.geometry,
-                                 MPI_COMM_WORLD,
-                                 prm.boundary.periodic_directions());
-  gmpm::GridNodes<dim>      grid_nodes(grid);
-  const auto materials = gmpm::create_material_models<dim>(prm.materials);
-  gmpm::MaterialPoints<dim> points(grid, gmpm::n_state_variables(materials));
-  points.seed(prm.grains, prm.materials, prm.grain_material);
-  std::vector<std::unique_ptr<gmpm::GrainField<dim>>> grains;
-  for (unsigned int g = 0; g < 2; ++g)
-    grains.push_back(
-      std::make_unique<gmpm::GrainField<dim>>(grid, grid_nodes, prm.boundary));
-  gmpm::ParticleGridTransfer<dim> transfer(
-    grid, grid_nodes, points, materials, prm.grain_material);
-  gmpm::PrescribedMotion<dim> prescribed(prm.grains);
-  gmpm::GrainContact<dim>     contact(grid_nodes,
-                                  prm.contact,
-                                  prm.grain_material,
-                                  prescribed);
-  gmpm::Walls<dim>            walls(prm.boundary);
-  transfer.locate(grains);
-  transfer.particles_to_grid(
-    grains, gmpm::ParticleGridTransfer<dim>::ContactFields::normals);
+  StepScene<dim> scene("theta_residual_01.prm",
+                       StepScene<dim>::ContactFields::normals);
+  const auto    &prm    = scene.prm;
+  const auto    &points = scene.points;
 
   const double dt =
-    2.5 * 0.25 * grid.cell_size()[0] / materials[0]->wave_speed(); // 2.5 dt_exp
-  gmpm::ThetaResidual<dim> residual(transfer,
-                                    &contact,
-                                    walls,
-                                    prescribed,
-                                    gmpm::BodyForce<dim>(prm.time),
-                                    grid,
-                                    grains,
-                                    dt,
-                                    0.5);
+    2.5 * 0.25 * scene.grid.cell_size()[0] / scene.max_wave_speed();
+  gmpm::ThetaResidual<dim> residual(scene.context, scene.grains, dt, 0.5);
   const unsigned int       n = residual.n_local_unknowns();
   std::vector<double>      x = residual.initial_guess();
   for (unsigned int j = 0; j < n; ++j)
@@ -237,8 +199,11 @@ end
   double F_norm = 0;
   for (const double f : F1)
     F_norm += f * f;
+  // |F| in units of the scene's momentum scale (total mass x 1 m/s).
+  const double F_relative = std::sqrt(F_norm) / residual.total_mass();
   deallog << "unknowns: " << n << std::endl;
-  deallog << "residual nonzero: " << check(F_norm > 0) << std::endl;
+  deallog << "|F| / (M 1 m/s) = " << std::setprecision(4) << F_relative
+          << ", nonzero: " << check(F_relative > 1e-3) << std::endl;
   deallog << "same F bit for bit at the same x: " << check(F1 == F2)
           << std::endl;
   deallog << "material points unchanged: " << check(before == after)
@@ -267,5 +232,6 @@ end
           << check(unit.evaluations == n) << std::endl;
   deallog << "max |D_probed - D_unit| / max |D_unit| < 1e-6: "
           << check(difference < 1e-6 * largest) << std::endl;
-  std::cerr << "difference / largest = " << difference / largest << std::endl;
+  deallog << "largest diagonal entry / (M / dt) = " << std::setprecision(4)
+          << largest * dt / residual.total_mass() << std::endl;
 }

@@ -3,22 +3,20 @@
 
 namespace gmpm
 {
+  namespace
+  {
+    /** The explicit point update (44)-(46) is that of the theta scheme
+     *  with theta = 1 from the constrained v^0. */
+    constexpr double explicit_theta = 1.;
+  } // namespace
+
+
   template <int dim>
   ExplicitLeapfrog<dim>::ExplicitLeapfrog(
-    ParticleGridTransfer<dim>               &transfer,
-    GrainContact<dim>                       *contact,
-    Walls<dim>                              &walls,
-    PrescribedMotion<dim>                   &prescribed_motion,
-    const BodyForce<dim>                    &body_force,
-    const parameters::ExplicitStressVelocity stress_velocity,
-    TimerOutput                             &timer)
-    : transfer(transfer)
-    , contact(contact)
-    , walls(walls)
-    , prescribed_motion(prescribed_motion)
-    , body_force(body_force)
+    const StepContext<dim>                  &context,
+    const parameters::ExplicitStressVelocity stress_velocity)
+    : context(context)
     , stress_velocity(stress_velocity)
-    , timer(timer)
   {}
 
 
@@ -36,19 +34,10 @@ namespace gmpm
     // (46). The points still take v^1 - v^0 of the unconstrained v^0 (43),
     // so they receive every correction of the step.
     // With 'transferred' (Eq. (46) read literally) v^0 is used as it is.
-    walls.set_time(time);
-    prescribed_motion.set_time(time);
+    context.set_time(time);
     StepReport start;
     if (stress_velocity == parameters::ExplicitStressVelocity::constrained)
-      start = corrected_trial_momentum(0.,
-                                       body_force,
-                                       grains,
-                                       contact,
-                                       walls,
-                                       prescribed_motion,
-                                       Evaluation::start,
-                                       nullptr,
-                                       &timer);
+      start = corrected_trial_momentum(context, 0., grains, Evaluation::start);
     else
       for (auto &grain : grains)
         grain->new_momentum() = grain->momentum();
@@ -59,21 +48,20 @@ namespace gmpm
                                       grain->new_velocity());
       }
 
-    walls.set_time(time + dt);
-    prescribed_motion.set_time(time + dt);
+    context.set_time(time + dt);
+    ParticleGridTransfer<dim> &transfer = context.transfer;
     const typename ParticleGridTransfer<dim>::InternalWork internal =
-      transfer.internal_force(dt, 1., true, grains);
+      transfer.internal_force(dt,
+                              explicit_theta,
+                              ParticleGridTransfer<dim>::PointUpdate::commit,
+                              grains);
 
-    StepReport report = corrected_trial_momentum(dt,
-                                                 body_force,
+    StepReport report = corrected_trial_momentum(context,
+                                                 dt,
                                                  grains,
-                                                 contact,
-                                                 walls,
-                                                 prescribed_motion,
                                                  Evaluation::final,
                                                  nullptr,
-                                                 &timer,
-                                                 true);
+                                                 StartMomentum::constrained);
     report.grain_contact.add_work(start.grain_contact);
     report.walls.add_work(start.walls);
     report.dt                  = dt;
@@ -86,15 +74,16 @@ namespace gmpm
       }
 
     const typename ParticleGridTransfer<dim>::TransferEnergy energy =
-      transfer.grid_to_particles(dt, 1., grains);
+      transfer.grid_to_particles(dt, explicit_theta, grains);
     report.lumped_mass_dissipation = energy.lumped_mass_decrement;
-    report.gravity_work =
-      gravity_work(body_force, prescribed_motion, energy.mass_displacement);
+    report.gravity_work            = gravity_work(context.body_force,
+                                       context.prescribed_motion,
+                                       energy.mass_displacement);
     // Delta k = Delta K - L (Eq. (84)) exactly; what of Delta K the work of
     // the corrections and of gravity, the strain energy and the losses do
     // not account for is the energy the staggered update adds.
     const GridKineticEnergyChange dK =
-      grid_kinetic_energy_change(prescribed_motion, grains);
+      grid_kinetic_energy_change(context.prescribed_motion, grains);
     const ContactLedger &c   = report.grain_contact;
     const ContactLedger &w   = report.walls;
     report.driven_grain_work = dK.driven_grains;

@@ -11,24 +11,14 @@ namespace gmpm
 {
   template <int dim>
   ImplicitTheta<dim>::ImplicitTheta(
-    ParticleGridTransfer<dim>        &transfer,
-    GrainContact<dim>                *contact,
-    Walls<dim>                       &walls,
-    PrescribedMotion<dim>            &prescribed_motion,
-    const BodyForce<dim>             &body_force,
-    const BackgroundGrid<dim>        &grid,
+    const StepContext<dim>           &context,
     const parameters::ImplicitSolver &parameters,
-    const MPI_Comm                    communicator,
-    TimerOutput                      &timer)
-    : transfer(transfer)
-    , contact(contact)
-    , walls(walls)
-    , prescribed_motion(prescribed_motion)
-    , body_force(body_force)
-    , grid(grid)
+    const TimeStepController<dim>    &time_step_controller,
+    const MPI_Comm                    communicator)
+    : context(context)
     , parameters(parameters)
+    , time_step_controller(time_step_controller)
     , solver(parameters, communicator)
-    , timer(timer)
   {}
 
 
@@ -44,22 +34,12 @@ namespace gmpm
     std::vector<double>                    x;
     std::vector<StepReport::FailedAttempt> failed_attempts;
     std::unique_ptr<ThetaResidual<dim>>    residual;
-    for (;; dt /= 2)
+    for (;; dt = time_step_controller.halved(time, failed_attempts))
       {
-        TimerOutput::Scope t(timer, "implicit solve");
-        walls.set_time(time + theta * dt);
-        prescribed_motion.set_time(time + theta * dt);
+        TimerOutput::Scope t(context.timer, "implicit solve");
+        context.set_time(time + theta * dt);
         residual = std::make_unique<ThetaResidual<dim>>(
-          transfer,
-          contact,
-          walls,
-          prescribed_motion,
-          body_force,
-          grid,
-          grains,
-          dt,
-          theta,
-          parameters.preconditioner_coupling);
+          context, grains, dt, theta, parameters.preconditioner_coupling);
         x = residual->initial_guess();
         if (!preconditioner.valid() ||
             std::abs(dt / preconditioner_dt - 1) > 0.1 ||
@@ -101,36 +81,25 @@ namespace gmpm
                     << volume_ratio << " (Eq. (39))";
             attempt.failure = message.str();
           }
-        if (failed_attempts.size() == parameters.max_halvings)
-          {
-            std::ostringstream message;
-            message << "The implicit step from t = " << time
-                    << " s did not converge with dt = " << dt << " s after "
-                    << failed_attempts.size()
-                    << " halvings ('Implicit solver/Maximum halvings'): "
-                    << attempt.failure
-                    << ". Raise 'Implicit solver/Maximum Newton iterations' "
-                       "or 'Maximum linear iterations', or lower 'Maximum "
-                       "time step factor'.";
-            AssertThrow(false, ExcMessage(message.str()));
-          }
         failed_attempts.push_back({dt, attempt.failure});
       }
 
     ++steps_since_probing;
-    TimerOutput::Scope t(timer, "implicit commit");
+    TimerOutput::Scope t(context.timer, "implicit commit");
     // The converged attempt's residual: same dt and unknowns.
     StepReport report = residual->commit(x);
     const typename ParticleGridTransfer<dim>::TransferEnergy energy =
-      transfer.grid_to_particles(dt, theta, grains);
+      context.transfer.grid_to_particles(dt, theta, grains);
     // Eq. (85): the theta - 1/2 term, kinetic and strain parts.
     report.theta_dissipation =
       (theta - 0.5) * (energy.grid_velocity_change + report.theta_dissipation);
     report.lumped_mass_dissipation = energy.lumped_mass_decrement;
-    report.gravity_work =
-      gravity_work(body_force, prescribed_motion, energy.mass_displacement);
+    report.gravity_work            = gravity_work(context.body_force,
+                                       context.prescribed_motion,
+                                       energy.mass_displacement);
     report.driven_grain_work =
-      grid_kinetic_energy_change(prescribed_motion, grains).driven_grains;
+      grid_kinetic_energy_change(context.prescribed_motion, grains)
+        .driven_grains;
     report.solver          = totals;
     report.failed_attempts = std::move(failed_attempts);
     return report;

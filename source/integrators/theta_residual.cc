@@ -9,23 +9,12 @@
 namespace gmpm
 {
   template <int dim>
-  ThetaResidual<dim>::ThetaResidual(
-    ParticleGridTransfer<dim>   &transfer,
-    GrainContact<dim>           *contact,
-    const Walls<dim>            &walls,
-    const PrescribedMotion<dim> &prescribed_motion,
-    const BodyForce<dim>        &body_force,
-    const BackgroundGrid<dim>   &grid,
-    Grains                      &grains,
-    const double                 dt,
-    const double                 theta,
-    const Coupling               coupling)
-    : transfer(transfer)
-    , contact(contact)
-    , walls(walls)
-    , prescribed_motion(prescribed_motion)
-    , body_force(body_force)
-    , grid(grid)
+  ThetaResidual<dim>::ThetaResidual(const StepContext<dim> &context,
+                                    Grains                 &grains,
+                                    const double            dt,
+                                    const double            theta,
+                                    const Coupling          coupling)
+    : context(context)
     , grains(grains)
     , dt(dt)
     , theta(theta)
@@ -33,7 +22,7 @@ namespace gmpm
     , grain_class(grains.size(), 0)
   {
     for (unsigned int g = 0; g < grains.size(); ++g)
-      if (!prescribed_motion.is_driven(g))
+      if (!context.prescribed_motion.is_driven(g))
         {
           const auto &m = grains[g]->mass();
           for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
@@ -54,7 +43,7 @@ namespace gmpm
     // (grid node, grain) for every node where a grain with unknowns has
     // mass, owned or ghost; grains listed together at a node are adjacent.
     for (unsigned int g = 0; g < grains.size(); ++g)
-      if (!prescribed_motion.is_driven(g))
+      if (!context.prescribed_motion.is_driven(g))
         {
           const auto                      &m       = grains[g]->mass();
           const std::vector<unsigned int> &to_grid = grains[g]->local_to_grid();
@@ -131,10 +120,10 @@ namespace gmpm
       {
         auto &v = grains[g]->new_velocity();
         v       = 0;
-        if (prescribed_motion.is_driven(g))
+        if (context.prescribed_motion.is_driven(g))
           {
             const auto           &m = grains[g]->mass();
-            const Tensor<1, dim> &u = prescribed_motion.velocity(g);
+            const Tensor<1, dim> &u = context.prescribed_motion.velocity(g);
             for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
               if (m.local_element(i) > 0)
                 v.local_element(i) = u[i % dim];
@@ -155,25 +144,26 @@ namespace gmpm
     using Evaluation = typename GrainContact<dim>::Evaluation;
     set_trial_velocity(x);
     const double volume_ratio =
-      transfer.internal_force(dt, theta, false, grains).min_volume_ratio;
+      context.transfer
+        .internal_force(dt,
+                        theta,
+                        ParticleGridTransfer<dim>::PointUpdate::trial,
+                        grains)
+        .min_volume_ratio;
     if (kind == Residual::newton)
       newton_volume_ratio = volume_ratio;
     const bool perturbed =
       kind == Residual::linearized || kind == Residual::simplified;
     decisions.start(perturbed ? ContactDecisions::Mode::replay :
                                 ContactDecisions::Mode::record);
-    corrected_trial_momentum(theta * dt,
-                             body_force,
+    corrected_trial_momentum(context,
+                             theta * dt,
                              grains,
-                             contact,
-                             walls,
-                             prescribed_motion,
                              kind == Residual::newton ?
                                Evaluation::trial_and_freeze :
                              kind == Residual::simplified ? Evaluation::frozen :
                                                             Evaluation::trial,
-                             &decisions,
-                             nullptr);
+                             &decisions);
     for (unsigned int j = 0; j < unknowns.size(); ++j)
       {
         GrainField<dim>   &grain = *grains[unknowns[j].grain];
@@ -190,7 +180,7 @@ namespace gmpm
   {
     const Unknown &u = unknowns[j];
     return grains[u.grain]->dof_colour(u.dof) +
-           grid.n_node_colours() * dim * grain_class[u.grain];
+           context.grid.n_node_colours() * dim * grain_class[u.grain];
   }
 
 
@@ -200,7 +190,7 @@ namespace gmpm
   {
     // With the frozen centre-of-mass velocity (114) grains decouple, so
     // every grain uses the same colours; coupled grains take their class's.
-    return grid.n_node_colours() * dim * n_grain_classes;
+    return context.grid.n_node_colours() * dim * n_grain_classes;
   }
 
 
@@ -228,9 +218,9 @@ namespace gmpm
     l.dim = dim;
     for (unsigned int d = 0; d < dim; ++d)
       {
-        l.n_cells[d]  = grid.n_cells_along(d);
-        l.periodic[d] = grid.is_periodic(d);
-        l.spacing[d]  = grid.cell_size()[d];
+        l.n_cells[d]  = context.grid.n_cells_along(d);
+        l.periodic[d] = context.grid.is_periodic(d);
+        l.spacing[d]  = context.grid.cell_size()[d];
       }
     return l;
   }
@@ -431,17 +421,10 @@ namespace gmpm
   ThetaResidual<dim>::commit(const std::vector<double> &x)
   {
     set_trial_velocity(x.data());
-    const auto work = transfer.internal_force(dt, theta, true, grains);
-    StepReport report =
-      corrected_trial_momentum(theta * dt,
-                               body_force,
-                               grains,
-                               contact,
-                               walls,
-                               prescribed_motion,
-                               GrainContact<dim>::Evaluation::final,
-                               nullptr,
-                               nullptr);
+    const auto work = context.transfer.internal_force(
+      dt, theta, ParticleGridTransfer<dim>::PointUpdate::commit, grains);
+    StepReport report = corrected_trial_momentum(
+      context, theta * dt, grains, GrainContact<dim>::Evaluation::final);
     // Corrections of the momentum at n + theta: over the step, 1 / theta
     // of them, Eq. (41).
     report.grain_contact.scale(1. / theta);

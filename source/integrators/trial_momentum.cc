@@ -5,29 +5,29 @@ namespace gmpm
   template <int dim>
   StepReport
   corrected_trial_momentum(
+    const StepContext<dim>                        &context,
     const double                                   step,
-    const BodyForce<dim>                          &body_force,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
-    GrainContact<dim>                             *contact,
-    const Walls<dim>                              &walls,
-    const PrescribedMotion<dim>                   &prescribed_motion,
     const typename GrainContact<dim>::Evaluation   evaluation,
     ContactDecisions                              *decisions,
-    TimerOutput                                   *timer,
-    const bool                                     from_new_momentum)
+    const StartMomentum                            start)
   {
-    StepReport report;
-    const bool damped =
+    using Evaluation = typename GrainContact<dim>::Evaluation;
+    const BodyForce<dim>        &body_force        = context.body_force;
+    const PrescribedMotion<dim> &prescribed_motion = context.prescribed_motion;
+    StepReport                   report;
+    const bool                   damped =
       body_force.damping != parameters::Damping::none && step > 0;
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
         GrainField<dim> &grain = *grains[g];
         const auto      &m     = grain.mass();
         auto            &p1    = grain.new_momentum();
-        const auto      &p     = from_new_momentum ? p1 : grain.momentum();
-        const auto      &f     = grain.force();
-        const auto      &v     = grain.new_velocity();
-        const bool       damp  = damped && !prescribed_motion.is_driven(g);
+        const auto      &p =
+          (start == StartMomentum::constrained) ? p1 : grain.momentum();
+        const auto &f    = grain.force();
+        const auto &v    = grain.new_velocity();
+        const bool  damp = damped && !prescribed_motion.is_driven(g);
         // Eqs. (41), (47) with f = 0. Owned DoFs are numbered node by node,
         // components consecutively.
         for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
@@ -48,17 +48,21 @@ namespace gmpm
         p1.update_ghost_values();
       }
 
-    if (contact)
+    if (context.contact)
       {
         std::unique_ptr<TimerOutput::Scope> scope;
-        if (timer)
-          scope = std::make_unique<TimerOutput::Scope>(*timer, "grain contact");
-        report.grain_contact = contact->apply(grains, evaluation, decisions);
+        if (evaluation == Evaluation::final || evaluation == Evaluation::start)
+          scope = std::make_unique<TimerOutput::Scope>(context.timer,
+                                                       "grain contact");
+        report.grain_contact =
+          context.contact->apply(grains, evaluation, decisions);
       }
     for (unsigned int g = 0; g < grains.size(); ++g)
       if (!prescribed_motion.is_driven(g))
-        report.walls +=
-          walls.apply(g, *grains[g], grains[g]->new_momentum(), decisions);
+        report.walls += context.walls.apply(g,
+                                            *grains[g],
+                                            grains[g]->new_momentum(),
+                                            decisions);
     return report;
   }
 
@@ -102,27 +106,19 @@ namespace gmpm
 
 
   template StepReport
-  corrected_trial_momentum<2>(const double,
-                              const BodyForce<2> &,
+  corrected_trial_momentum<2>(const StepContext<2> &,
+                              const double,
                               std::vector<std::unique_ptr<GrainField<2>>> &,
-                              GrainContact<2> *,
-                              const Walls<2> &,
-                              const PrescribedMotion<2> &,
                               const GrainContact<2>::Evaluation,
                               ContactDecisions *,
-                              TimerOutput *,
-                              const bool);
+                              const StartMomentum);
   template StepReport
-  corrected_trial_momentum<3>(const double,
-                              const BodyForce<3> &,
+  corrected_trial_momentum<3>(const StepContext<3> &,
+                              const double,
                               std::vector<std::unique_ptr<GrainField<3>>> &,
-                              GrainContact<3> *,
-                              const Walls<3> &,
-                              const PrescribedMotion<3> &,
                               const GrainContact<3>::Evaluation,
                               ContactDecisions *,
-                              TimerOutput *,
-                              const bool);
+                              const StartMomentum);
   template double
   gravity_work<2>(const BodyForce<2> &,
                   const PrescribedMotion<2> &,

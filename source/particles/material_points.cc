@@ -62,8 +62,7 @@ namespace gmpm
     std::vector<unsigned int> seeding_order;
     for (const bool matrix : {false, true})
       for (unsigned int g = 0; g < grains.grains.size(); ++g)
-        if ((grains.grains[g].shape == parameters::GrainShape::matrix) ==
-            matrix)
+        if ((grains.grains[g].shape == GrainShape::matrix) == matrix)
           seeding_order.push_back(g);
     for (const auto &cell : grid.triangulation().active_cell_iterators())
       if (cell->is_locally_owned())

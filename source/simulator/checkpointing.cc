@@ -69,7 +69,7 @@ namespace gmpm
       const unsigned int n_grains = grains.size();
       archive << n_grains << time << step << next_output << next_checkpoint
               << initial_energy << max_energy << energy_scale << n_frames
-              << time_step_limit;
+              << time_step_controller;
       archive << summary.max_relative_energy_change << summary.newton_iterations
               << summary.linear_iterations << summary.residual_evaluations
               << summary.preconditioner_builds << summary.halvings;
@@ -114,7 +114,7 @@ namespace gmpm
                            " ('Grains/Number of grains' or the grain set)."));
     archive >> time >> step >> next_output >> next_checkpoint >>
       initial_energy >> max_energy >> energy_scale >> n_frames >>
-      time_step_limit;
+      time_step_controller;
     summary.initial_energy = initial_energy;
     archive >> summary.max_relative_energy_change >>
       summary.newton_iterations >> summary.linear_iterations >>

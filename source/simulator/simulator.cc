@@ -20,6 +20,34 @@
 
 namespace gmpm
 {
+  namespace
+  {
+    /** Smallest cell edge (m). */
+    template <int dim>
+    double
+    min_cell_size(const BackgroundGrid<dim> &grid)
+    {
+      double dx = std::numeric_limits<double>::max();
+      for (unsigned int d = 0; d < dim; ++d)
+        dx = std::min(dx, grid.cell_size()[d]);
+      return dx;
+    }
+
+
+    /** The fastest wave speed (121) of the materials (m/s). */
+    template <int dim>
+    double
+    max_wave_speed(
+      const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
+    {
+      double s = 0;
+      for (const auto &m : materials)
+        s = std::max(s, m->wave_speed());
+      return s;
+    }
+  } // namespace
+
+
   template <int dim>
   Simulator<dim>::Simulator(const parameters::RunParameters<dim> &parameters,
                             const MPI_Comm                        communicator)
@@ -47,6 +75,17 @@ namespace gmpm
                                                     prescribed_motion) :
                 nullptr)
     , walls(parameters.boundary)
+    , step_context{transfer,
+                   contact.get(),
+                   walls,
+                   prescribed_motion,
+                   BodyForce<dim>(parameters.time),
+                   grid,
+                   timer}
+    , time_step_controller(parameters.time,
+                           parameters.implicit_solver,
+                           min_cell_size(grid),
+                           max_wave_speed(materials))
     , statistics(run_statistics(dim))
   {
     const std::string &dir = prm.output.directory;
@@ -62,25 +101,13 @@ namespace gmpm
                                                   prm.output.format,
                                                   communicator);
     if (prm.time.integrator == parameters::Integrator::implicit_theta)
-      integrator =
-        std::make_unique<ImplicitTheta<dim>>(transfer,
-                                             contact.get(),
-                                             walls,
-                                             prescribed_motion,
-                                             BodyForce<dim>(prm.time),
-                                             grid,
-                                             prm.implicit_solver,
-                                             communicator,
-                                             timer);
+      integrator = std::make_unique<ImplicitTheta<dim>>(step_context,
+                                                        prm.implicit_solver,
+                                                        time_step_controller,
+                                                        communicator);
     else
       integrator = std::make_unique<ExplicitLeapfrog<dim>>(
-        transfer,
-        contact.get(),
-        walls,
-        prescribed_motion,
-        BodyForce<dim>(prm.time),
-        prm.time.explicit_stress_velocity,
-        timer);
+        step_context, prm.time.explicit_stress_velocity);
     for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
       grains.push_back(std::make_unique<GrainField<dim>>(
         grid, grid_nodes, prm.boundary, prm.contact.bonding()));
@@ -104,45 +131,12 @@ namespace gmpm
 
   template <int dim>
   double
-  Simulator<dim>::time_step(const double max_strain_rate) const
+  Simulator<dim>::time_step() const
   {
-    if (prm.time.time_step_control == parameters::TimeStepControl::fixed)
-      return prm.time.fixed_time_step;
-    double dt = cfl_time_step();
-    if (prm.time.integrator == parameters::Integrator::implicit_theta)
-      dt = std::min(prm.implicit_solver.max_time_step_factor * dt,
-                    time_step_limit);
-    // Not in the paper: no point moves more than alpha cells towards a
-    // wall or another point in one step, also when the material is faster
-    // than its wave speed (then the contact could not stop it).
-    const double speed = transfer.max_point_speed() + walls.max_speed();
-    if (speed > 0)
-      dt = std::min(dt, prm.time.cfl_number * min_cell_size() / speed);
-    if (max_strain_rate > 0) // Eqs. (119), (123)
-      dt = std::min(dt, prm.time.max_strain_increment / max_strain_rate);
-    return dt;
-  }
-
-
-  template <int dim>
-  double
-  Simulator<dim>::min_cell_size() const
-  {
-    double dx = std::numeric_limits<double>::max();
-    for (unsigned int d = 0; d < dim; ++d)
-      dx = std::min(dx, grid.cell_size()[d]);
-    return dx;
-  }
-
-
-  template <int dim>
-  double
-  Simulator<dim>::cfl_time_step() const
-  {
-    double s = 0;
-    for (const auto &m : materials)
-      s = std::max(s, m->wave_speed());
-    return prm.time.cfl_number * min_cell_size() / s; // Eq. (122)
+    return time_step_controller.time_step(time,
+                                          transfer.max_point_speed() +
+                                            walls.max_speed(),
+                                          transfer.max_strain_rate(grains));
   }
 
 
@@ -150,7 +144,7 @@ namespace gmpm
   void
   Simulator<dim>::check_predicted_steps() const
   {
-    const double       dt0   = time_step(transfer.max_strain_rate(grains));
+    const double       dt0   = time_step();
     const double       steps = std::ceil(prm.time.end_time / dt0);
     std::ostringstream prediction;
     prediction << "about "
@@ -376,7 +370,6 @@ namespace gmpm
   void
   Simulator<dim>::initialize()
   {
-    time_step_limit = std::numeric_limits<double>::infinity();
     {
       TimerOutput::Scope t(timer, "locate and particles to grid");
       transfer.locate(grains);
@@ -397,6 +390,7 @@ namespace gmpm
           transfer.particles_to_grid(grains, contact_fields());
         }
     }
+    time = 0;
     check_predicted_steps();
     n_frames = 0;
     open_output(std::nullopt);
@@ -412,7 +406,6 @@ namespace gmpm
     accumulated_histogram.reset();
     if (grain_statistics)
       grain_forces = std::make_unique<GrainForces<dim>>(grains.size(), 0.);
-    time            = 0;
     start_time      = 0;
     step            = 0;
     first_step      = 0;
@@ -478,10 +471,8 @@ namespace gmpm
     double dt;
     {
       TimerOutput::Scope t(timer, "strain rates and time step");
-      dt = time_step(transfer.max_strain_rate(grains));
+      dt = time_step();
     }
-    if (time + dt > end_time - time_eps)
-      dt = end_time - time;
     StepReport report;
     {
       TimerOutput::Scope t(timer, "time step");
@@ -493,9 +484,7 @@ namespace gmpm
               << " s: dt halved to " << failed.dt / 2 << " s: " << failed.reason
               << std::endl;
     dt = report.dt;
-    // After halvings dt grows back by at most a factor 2 per step.
-    time_step_limit =
-      2 * (report.failed_attempts.empty() ? time_step_limit : dt);
+    time_step_controller.step_taken(report);
     ledger.add(report);
     if (grain_forces)
       grain_forces->add(report);

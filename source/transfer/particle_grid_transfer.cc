@@ -217,12 +217,13 @@ namespace gmpm
 
   template <int dim>
   typename ParticleGridTransfer<dim>::InternalWork
-  ParticleGridTransfer<dim>::internal_force(const double dt,
-                                            const double theta,
-                                            const bool   commit,
-                                            Grains      &grains)
+  ParticleGridTransfer<dim>::internal_force(const double      dt,
+                                            const double      theta,
+                                            const PointUpdate update,
+                                            Grains           &grains)
   {
-    using PP = PointProperties<dim>;
+    const bool commit = update == PointUpdate::commit;
+    using PP          = PointProperties<dim>;
     std::vector<const double *>             velocity(grains.size());
     std::vector<double *>                   force(grains.size());
     std::vector<std::array<double *, dim>>  stress(grains.size());

@@ -1,16 +1,11 @@
 #ifndef gmpm_integrators_explicit_leapfrog_h
 #define gmpm_integrators_explicit_leapfrog_h
 
-#include <gmpm/contact/grain_contact.h>
-#include <gmpm/contact/prescribed_motion.h>
-#include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
-#include <gmpm/integrators/body_force.h>
+#include <gmpm/integrators/step_context.h>
 #include <gmpm/integrators/time_integrator.h>
-#include <gmpm/transfer/particle_grid_transfer.h>
 
 #include <deal.II/base/tensor.h>
-#include <deal.II/base/timer.h>
 
 namespace gmpm
 {
@@ -35,26 +30,15 @@ namespace gmpm
   public:
     using typename TimeIntegrator<dim>::Grains;
 
-    /** @p contact may be null (a single grain needs none). */
-    ExplicitLeapfrog(ParticleGridTransfer<dim>               &transfer,
-                     GrainContact<dim>                       *contact,
-                     Walls<dim>                              &walls,
-                     PrescribedMotion<dim>                   &prescribed_motion,
-                     const BodyForce<dim>                    &body_force,
-                     const parameters::ExplicitStressVelocity stress_velocity,
-                     TimerOutput                             &timer);
+    ExplicitLeapfrog(const StepContext<dim>                  &context,
+                     const parameters::ExplicitStressVelocity stress_velocity);
 
     StepReport
     step(const double time, const double dt, Grains &grains) override;
 
   private:
-    ParticleGridTransfer<dim>               &transfer;
-    GrainContact<dim>                       *contact;
-    Walls<dim>                              &walls;
-    PrescribedMotion<dim>                   &prescribed_motion;
-    const BodyForce<dim>                     body_force;
+    const StepContext<dim>                  &context;
     const parameters::ExplicitStressVelocity stress_velocity;
-    TimerOutput                             &timer;
   };
 } // namespace gmpm
 

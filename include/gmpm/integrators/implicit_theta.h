@@ -1,17 +1,12 @@
 #ifndef gmpm_integrators_implicit_theta_h
 #define gmpm_integrators_implicit_theta_h
 
-#include <gmpm/contact/grain_contact.h>
-#include <gmpm/contact/prescribed_motion.h>
-#include <gmpm/contact/walls.h>
-#include <gmpm/integrators/body_force.h>
+#include <gmpm/integrators/step_context.h>
 #include <gmpm/integrators/time_integrator.h>
+#include <gmpm/integrators/time_step_controller.h>
 #include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/solvers/newton_krylov.h>
-#include <gmpm/transfer/particle_grid_transfer.h>
 
-#include <deal.II/base/tensor.h>
-#include <deal.II/base/timer.h>
 
 namespace gmpm
 {
@@ -33,16 +28,11 @@ namespace gmpm
   public:
     using typename TimeIntegrator<dim>::Grains;
 
-    /** @p contact may be null. */
-    ImplicitTheta(ParticleGridTransfer<dim>        &transfer,
-                  GrainContact<dim>                *contact,
-                  Walls<dim>                       &walls,
-                  PrescribedMotion<dim>            &prescribed_motion,
-                  const BodyForce<dim>             &body_force,
-                  const BackgroundGrid<dim>        &grid,
+    /** Halvings are asked of @p time_step_controller. */
+    ImplicitTheta(const StepContext<dim>           &context,
                   const parameters::ImplicitSolver &parameters,
-                  const MPI_Comm                    communicator,
-                  TimerOutput                      &timer);
+                  const TimeStepController<dim>    &time_step_controller,
+                  const MPI_Comm                    communicator);
 
     StepReport
     step(const double time, const double dt, Grains &grains) override;
@@ -51,15 +41,10 @@ namespace gmpm
     discard_reused_state() override;
 
   private:
-    ParticleGridTransfer<dim>        &transfer;
-    GrainContact<dim>                *contact;
-    Walls<dim>                       &walls;
-    PrescribedMotion<dim>            &prescribed_motion;
-    const BodyForce<dim>              body_force;
-    const BackgroundGrid<dim>        &grid;
+    const StepContext<dim>           &context;
     const parameters::ImplicitSolver &parameters;
+    const TimeStepController<dim>    &time_step_controller;
     const solvers::NewtonKrylov       solver;
-    TimerOutput                      &timer;
     /** The preconditioner, with the dt and unknowns it was probed for. */
     solvers::PreconditionerState preconditioner;
     double                       preconditioner_dt = 0;

@@ -2,14 +2,11 @@
 #define gmpm_integrators_theta_residual_h
 
 #include <gmpm/contact/grain_contact.h>
-#include <gmpm/contact/prescribed_motion.h>
-#include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
-#include <gmpm/integrators/body_force.h>
+#include <gmpm/integrators/step_context.h>
 #include <gmpm/integrators/time_integrator.h>
 #include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/solvers/nonlinear_system.h>
-#include <gmpm/transfer/particle_grid_transfer.h>
 
 #include <deal.II/base/tensor.h>
 
@@ -56,16 +53,11 @@ namespace gmpm
      * residual on its branch, with the grains coloured so that grains
      * sharing a node never share a colour (collective then).
      */
-    ThetaResidual(ParticleGridTransfer<dim>   &transfer,
-                  GrainContact<dim>           *contact,
-                  const Walls<dim>            &walls,
-                  const PrescribedMotion<dim> &prescribed_motion,
-                  const BodyForce<dim>        &body_force,
-                  const BackgroundGrid<dim>   &grid,
-                  Grains                      &grains,
-                  const double                 dt,
-                  const double                 theta,
-                  const Coupling               coupling = Coupling::per_grain);
+    ThetaResidual(const StepContext<dim> &context,
+                  Grains                 &grains,
+                  const double            dt,
+                  const double            theta,
+                  const Coupling          coupling = Coupling::per_grain);
 
     /** Simplified per grain, linearized with contact coupling. */
     Residual
@@ -165,17 +157,12 @@ namespace gmpm
     void
     set_trial_velocity(const double *x);
 
-    ParticleGridTransfer<dim>   &transfer;
-    GrainContact<dim>           *contact;
-    const Walls<dim>            &walls;
-    const PrescribedMotion<dim> &prescribed_motion;
-    const BodyForce<dim>         body_force;
-    const BackgroundGrid<dim>   &grid;
-    Grains                      &grains;
-    const double                 dt;
-    const double                 theta;
-    const Coupling               coupling;
-    std::vector<Unknown>         unknowns;
+    const StepContext<dim> &context;
+    Grains                 &grains;
+    const double            dt;
+    const double            theta;
+    const Coupling          coupling;
+    std::vector<Unknown>    unknowns;
     /**
      * Per grain, its colour class for the probing: 0 for all without
      * contact coupling; with it, grains that have mass at a common node

@@ -7,6 +7,7 @@
 #include <gmpm/contact/walls.h>
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/integrators/body_force.h>
+#include <gmpm/integrators/step_context.h>
 #include <gmpm/integrators/time_integrator.h>
 
 #include <deal.II/base/tensor.h>
@@ -17,36 +18,41 @@
 
 namespace gmpm
 {
+  /** Where the trial momentum of corrected_trial_momentum() starts. */
+  enum class StartMomentum
+  {
+    /** m v^0 = momentum(), transferred from the points. */
+    transferred,
+    /** What new_momentum() holds on entry: the explicit step's v^0 with
+     *  the contact and wall conditions imposed. */
+    constrained
+  };
+
   /**
    * The corrected trial momentum of both integrators, in momentum form (no
    * division by the nodal mass): each grain's new_momentum() becomes
    * m v~ = m v^0 + @p step (f_int + m g + f_d), Eq. (47) (step = dt) or Eq. (41)
    * to n + theta (step = theta dt), with f = 0; driven grains take m v(t);
-   * m v^0 is momentum(), or, with @p from_new_momentum, what new_momentum()
-   * holds on entry (the explicit step's constrained start momentum); f_d
-   * is the damping force of @p body_force at the velocity new_velocity()
-   * (explicit: the constrained v^0; implicit: the trial v^theta), whose
-   * work -step f_d . v goes to damping_dissipation;
-   * then the contact between grains (if @p contact) and the walls correct
-   * it, Eqs. (49)-(55), with @p evaluation and @p decisions passed to the
-   * contact and wall corrections. Owned entries are corrected; ghosts of
-   * new_momentum() are up to date only before the wall correction. The
-   * force() of each grain must hold f_int. With @p timer the grain contact
-   * is timed in the section "grain contact". Returns the ledgers.
+   * m v^0 is as @p start says; f_d is the damping force of the context's
+   * body force at the velocity new_velocity() (explicit: the constrained
+   * v^0; implicit: the trial v^theta), whose work -step f_d . v goes to
+   * damping_dissipation; then the contact between grains (if the scene has
+   * it) and the walls correct it, Eqs. (49)-(55), with @p evaluation and
+   * @p decisions passed to the contact and wall corrections. Owned entries
+   * are corrected; ghosts of new_momentum() are up to date only before the
+   * wall correction. The force() of each grain must hold f_int. The grain
+   * contact of the evaluations final and start is timed in the section
+   * "grain contact". Returns the ledgers.
    */
   template <int dim>
   StepReport
   corrected_trial_momentum(
+    const StepContext<dim>                        &context,
     const double                                   step,
-    const BodyForce<dim>                          &body_force,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
-    GrainContact<dim>                             *contact,
-    const Walls<dim>                              &walls,
-    const PrescribedMotion<dim>                   &prescribed_motion,
     const typename GrainContact<dim>::Evaluation   evaluation,
-    ContactDecisions                              *decisions,
-    TimerOutput                                   *timer,
-    const bool                                     from_new_momentum = false);
+    ContactDecisions                              *decisions = nullptr,
+    const StartMomentum start = StartMomentum::transferred);
 
   /**
    * The work of gravity in a step, g . sum_g D_g over the grains that are

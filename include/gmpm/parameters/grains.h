@@ -1,6 +1,8 @@
 #ifndef gmpm_parameters_grains_h
 #define gmpm_parameters_grains_h
 
+#include <gmpm/grains/grain_geometry.h>
+
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
@@ -19,25 +21,16 @@ namespace gmpm
     /** Most grains of a scene, listed or in a grain set. */
     constexpr unsigned int max_grains = 100000;
 
-    enum class GrainShape
-    {
-      disk,
-      box,
-      /** A box minus every other grain: a binder between the grains. */
-      matrix
-    };
-
     /** One subsection "Grains/Grain N". */
     template <int dim>
-    struct Grain
+    struct Grain : GrainGeometry<dim>
     {
-      GrainShape shape;
-      /** Disk (ball in 3D) centre (m) and radius (m). */
-      Point<dim> center;
-      double     radius;
-      /** Box corners (m). */
-      Point<dim> lower_corner;
-      Point<dim> upper_corner;
+      using GrainGeometry<dim>::shape;
+      using GrainGeometry<dim>::center;
+      using GrainGeometry<dim>::radius;
+      using GrainGeometry<dim>::lower_corner;
+      using GrainGeometry<dim>::upper_corner;
+
       /** Name of a material in "Materials". */
       std::string material;
       /** Initial velocity (m/s). */
@@ -64,28 +57,6 @@ namespace gmpm
       declare_parameters(ParameterHandler &prm);
       void
       parse_parameters(ParameterHandler &prm, const std::string &path);
-
-      /**
-       * Whether the shape contains @p p (closed set); for a matrix, whether
-       * its box does (seeding gives points inside other grains to those).
-       */
-      bool
-      contains(const Point<dim> &p) const;
-      /** Axis-aligned bounding box of the shape. */
-      std::pair<Point<dim>, Point<dim>>
-      bounding_box() const;
-      /** "disk at (x, y), radius r" or "box (x0, y0)..(x1, y1)". */
-      std::string
-      describe() const;
-      /** This grain moved by @p shift. */
-      Grain<dim>
-      shifted(const Tensor<1, dim> &shift) const;
-      /**
-       * Whether this shape and @p other have interior points in common; a
-       * matrix overlaps only another matrix.
-       */
-      bool
-      overlaps(const Grain<dim> &other) const;
     };
 
     enum class GrainSetType

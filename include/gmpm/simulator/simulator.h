@@ -10,7 +10,9 @@
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/fields/grid_nodes.h>
 #include <gmpm/grid/background_grid.h>
+#include <gmpm/integrators/step_context.h>
 #include <gmpm/integrators/time_integrator.h>
+#include <gmpm/integrators/time_step_controller.h>
 #include <gmpm/io/frame_series.h>
 #include <gmpm/io/grain_statistics.h>
 #include <gmpm/io/statistics_file.h>
@@ -116,14 +118,9 @@ namespace gmpm
     /** The fields of contact and gap checks the transfer fills. */
     typename ParticleGridTransfer<dim>::ContactFields
     contact_fields() const;
+    /** The time step from the current state (TimeStepController). */
     double
-    time_step(const double max_strain_rate) const;
-    /** Smallest cell edge (m). */
-    double
-    min_cell_size() const;
-    /** alpha dx / s of Eq. (122) with the fastest material's wave speed. */
-    double
-    cfl_time_step() const;
+    time_step() const;
     /** Print the least number of steps the run needs and refuse it above
      *  'Maximum predicted steps', before anything is written. */
     void
@@ -192,6 +189,8 @@ namespace gmpm
     PrescribedMotion<dim>                            prescribed_motion;
     std::unique_ptr<GrainContact<dim>>               contact;
     Walls<dim>                                       walls;
+    StepContext<dim>                                 step_context;
+    TimeStepController<dim>                          time_step_controller;
     std::unique_ptr<TimeIntegrator<dim>>             integrator;
 
     /** The entries of the statistics row (run_statistics()). */
@@ -217,8 +216,6 @@ namespace gmpm
     unsigned int n_frames;
     /** Histogram summed over the frames in the accumulation window. */
     std::unique_ptr<StressHistogram> accumulated_histogram;
-    /** Upper bound on dt while it grows back after halvings (s). */
-    double time_step_limit;
     /** Simulated time of the next checkpoint (s). */
     double next_checkpoint;
     /** The step and time the run started (or resumed) from. */

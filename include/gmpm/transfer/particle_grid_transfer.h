@@ -91,10 +91,19 @@ namespace gmpm
      * the explicit update (44)-(46). Bonds get the mass-weighted nodal stress
      * of sigma^theta.
      *
-     * With @p commit the points take e^1, V^1, sigma^1 and the material
-     * state at level 1, and the result holds this rank's work sums;
-     * otherwise no point changes and only min_volume_ratio is set.
+     * With PointUpdate::commit the points take e^1, V^1, sigma^1 and the
+     * material state at level 1, and the result holds this rank's work
+     * sums; with PointUpdate::trial no point changes and only
+     * min_volume_ratio is set.
      */
+    enum class PointUpdate
+    {
+      /** A trial state of the implicit solve: the points keep theirs. */
+      trial,
+      /** The step's update: the points take the state at level 1. */
+      commit
+    };
+
     struct InternalWork
     {
       /**
@@ -111,10 +120,10 @@ namespace gmpm
     };
 
     InternalWork
-    internal_force(const double dt,
-                   const double theta,
-                   const bool   commit,
-                   Grains      &grains);
+    internal_force(const double      dt,
+                   const double      theta,
+                   const PointUpdate update,
+                   Grains           &grains);
 
     /** What grid_to_particles() measured for Eq. (85), on this rank. */
     struct TransferEnergy
