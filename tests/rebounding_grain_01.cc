@@ -2,9 +2,12 @@
 // 0.6 us: one wall impact. Every 100th statistics row in scaled units, so
 // that numdiff compares every column at 8 significant digits: t in us, dt
 // in ns, energies and the ledger in units of E^0, momentum in units of
-// the initial p_x. Checks: the grain bounces back (p_x changes sign), the
-// energy ledger closes to 1e-6 E^0 in every row, and dt is the CFL step
-// 0.25 dx / c (Eq. (122)) while the grain is slower than its wave speed.
+// the initial p_x. Checks: the grain bounces back (p_x changes sign); the
+// energy ledger closes to 1e-6 E^0 in every row (measured 2e-13); dt never
+// exceeds the CFL step 0.25 dx / c (Eq. (122)) and equals it in free
+// flight, before the impact (the first 300 steps). The explicit energy
+// grows at the impact (E/E0 = 1.80 at the end), as the paper's explicit
+// runs do (benchmarks/README.md: 2.4x over four impacts).
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
 
