@@ -68,17 +68,13 @@ namespace gmpm
   void
   GrainContact<dim>::find_contact_nodes(const Grains &grains)
   {
+    // Nodes where two or more grains have mass, as (node, grain, dof).
     auto for_each_grain_node = [&](const auto &action) {
       for (unsigned int g = 0; g < grains.size(); ++g)
-        {
-          const auto                      &m       = grains[g]->mass();
-          const std::vector<unsigned int> &to_grid = grains[g]->local_to_grid();
-          const unsigned int               n =
-            m.locally_owned_size() + m.get_partitioner()->n_ghost_indices();
-          for (unsigned int i = 0; i < n; i += dim)
-            if (m.local_element(i) > 0)
-              action(to_grid[i] / dim, g, i);
-        }
+        grains[g]->for_each_node_with_mass(
+          [&](const unsigned int node, const unsigned int i) {
+            action(node, g, i);
+          });
     };
     for_each_grain_node([&](const unsigned int node,
                             unsigned int,

@@ -44,15 +44,10 @@ namespace gmpm
     // mass, owned or ghost; grains listed together at a node are adjacent.
     for (unsigned int g = 0; g < grains.size(); ++g)
       if (!context.prescribed_motion.is_driven(g))
-        {
-          const auto                      &m       = grains[g]->mass();
-          const std::vector<unsigned int> &to_grid = grains[g]->local_to_grid();
-          const unsigned int               n =
-            m.locally_owned_size() + m.get_partitioner()->n_ghost_indices();
-          for (unsigned int i = 0; i < n; i += dim)
-            if (m.local_element(i) > 0)
-              node_grains.push_back({to_grid[i] / dim, g, i});
-        }
+        grains[g]->for_each_node_with_mass(
+          [&](const unsigned int node, const unsigned int i) {
+            node_grains.push_back({node, g, i});
+          });
     std::sort(node_grains.begin(),
               node_grains.end(),
               [](const NodeGrain &a, const NodeGrain &b) {

@@ -202,6 +202,25 @@ namespace gmpm
     const std::vector<unsigned int> &
     local_to_grid() const;
 
+    /**
+     * Call @p action(grid_node, i) for every node where the grain has
+     * mass, owned or ghost (periodic images included): grid_node its
+     * grid-local node number, i the grain's local index of its first
+     * component.
+     */
+    template <class Action>
+    void
+    for_each_node_with_mass(const Action &action) const
+    {
+      const std::vector<unsigned int> &to_grid = local_to_grid();
+      const auto                      &m       = mass();
+      const unsigned int               n =
+        m.locally_owned_size() + m.get_partitioner()->n_ghost_indices();
+      for (unsigned int i = 0; i < n; i += dim)
+        if (m.local_element(i) > 0)
+          action(to_grid[i] / dim, i);
+    }
+
     types::global_dof_index
     n_dofs() const;
 
