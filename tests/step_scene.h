@@ -76,10 +76,7 @@ struct StepScene
   double
   max_wave_speed() const
   {
-    double s = 0;
-    for (const auto &material : materials)
-      s = std::max(s, material->wave_speed());
-    return s;
+    return gmpm::max_wave_speed(materials);
   }
 
   static gmpm::parameters::RunParameters<dim>

@@ -23,14 +23,6 @@ namespace gmpm
 
   template <int dim>
   double
-  TimeStepController<dim>::explicit_time_step() const
-  {
-    return cfl_time_step;
-  }
-
-
-  template <int dim>
-  double
   TimeStepController<dim>::time_step(const double time,
                                      const double max_speed,
                                      const double max_strain_rate) const

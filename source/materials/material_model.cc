@@ -75,6 +75,18 @@ namespace gmpm
 
 
   template <int dim>
+  double
+  max_wave_speed(
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
+  {
+    double s = 0;
+    for (const auto &m : materials)
+      s = std::max(s, m->wave_speed());
+    return s;
+  }
+
+
+  template <int dim>
   unsigned int
   n_state_variables(
     const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
@@ -122,6 +134,10 @@ namespace gmpm
   create_material_models<2>(const parameters::Materials &);
   template std::vector<std::unique_ptr<MaterialModel<3>>>
   create_material_models<3>(const parameters::Materials &);
+  template double
+  max_wave_speed<2>(const std::vector<std::unique_ptr<MaterialModel<2>>> &);
+  template double
+  max_wave_speed<3>(const std::vector<std::unique_ptr<MaterialModel<3>>> &);
   template unsigned int
   n_state_variables<2>(const std::vector<std::unique_ptr<MaterialModel<2>>> &);
   template unsigned int

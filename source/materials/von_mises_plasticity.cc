@@ -153,21 +153,38 @@ namespace gmpm
   }
 
 
+  namespace
+  {
+    /** Yield stress and hardening modulus, common to both von Mises
+     *  models; a binder's yield stress may be zero. */
+    void
+    parse_yield(VonMisesParameters &p,
+                ParameterHandler   &prm,
+                const std::string  &path,
+                const bool          binder)
+    {
+      p.yield_stress      = prm.get_double("Yield stress");
+      p.hardening_modulus = prm.get_double("Hardening modulus");
+      parameters::require(binder ? p.yield_stress >= 0 : p.yield_stress > 0,
+                          path + "/Yield stress",
+                          prm.get("Yield stress"),
+                          binder ? "the yield stress of a binder must be >= "
+                                   "0 Pa." :
+                                   "the yield stress of an elastic plastic "
+                                   "material must be > 0 Pa.");
+      parameters::require(p.hardening_modulus >= 0,
+                          path + "/Hardening modulus",
+                          prm.get("Hardening modulus"),
+                          "the hardening modulus must be >= 0 Pa.");
+    }
+  } // namespace
+
+
   void
   VonMisesParameters::parse_parameters(ParameterHandler  &prm,
                                        const std::string &path)
   {
-    yield_stress      = prm.get_double("Yield stress");
-    hardening_modulus = prm.get_double("Hardening modulus");
-    parameters::require(yield_stress > 0,
-                        path + "/Yield stress",
-                        prm.get("Yield stress"),
-                        "the yield stress of an elastic plastic material "
-                        "must be > 0 Pa.");
-    parameters::require(hardening_modulus >= 0,
-                        path + "/Hardening modulus",
-                        prm.get("Hardening modulus"),
-                        "the hardening modulus must be >= 0 Pa.");
+    parse_yield(*this, prm, path, false);
   }
 
 
@@ -175,17 +192,8 @@ namespace gmpm
   ViscoplasticBinderParameters::parse_parameters(ParameterHandler  &prm,
                                                  const std::string &path)
   {
-    yield_stress      = prm.get_double("Yield stress");
-    hardening_modulus = prm.get_double("Hardening modulus");
-    viscosity         = prm.get_double("Viscosity");
-    parameters::require(yield_stress >= 0,
-                        path + "/Yield stress",
-                        prm.get("Yield stress"),
-                        "the yield stress of a binder must be >= 0 Pa.");
-    parameters::require(hardening_modulus >= 0,
-                        path + "/Hardening modulus",
-                        prm.get("Hardening modulus"),
-                        "the hardening modulus must be >= 0 Pa.");
+    parse_yield(*this, prm, path, true);
+    viscosity = prm.get_double("Viscosity");
     parameters::require(viscosity > 0,
                         path + "/Viscosity",
                         prm.get("Viscosity"),

@@ -32,19 +32,6 @@ namespace gmpm
         dx = std::min(dx, grid.cell_size()[d]);
       return dx;
     }
-
-
-    /** The fastest wave speed (121) of the materials (m/s). */
-    template <int dim>
-    double
-    max_wave_speed(
-      const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
-    {
-      double s = 0;
-      for (const auto &m : materials)
-        s = std::max(s, m->wave_speed());
-      return s;
-    }
   } // namespace
 
 

@@ -7,7 +7,6 @@
 #include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/solvers/newton_krylov.h>
 
-
 namespace gmpm
 {
   /**

@@ -31,10 +31,6 @@ namespace gmpm
                        const double                            min_cell_size,
                        const double                            max_wave_speed);
 
-    /** alpha dx / s, Eq. (122) (s). */
-    double
-    explicit_time_step() const;
-
     /**
      * The step from @p time (s) when the fastest point and wall move at
      * @p max_speed (m/s) and the largest strain rate is
@@ -70,7 +66,8 @@ namespace gmpm
     const parameters::TimeIntegration<dim> &time_parameters;
     const parameters::ImplicitSolver       &implicit;
     const double                            min_cell_size;
-    const double                            cfl_time_step;
+    /** alpha dx / s, Eq. (122) (s). */
+    const double cfl_time_step;
     /** Upper bound on dt while it grows back after halvings (s). */
     double limit = std::numeric_limits<double>::infinity();
   };

@@ -119,6 +119,12 @@ namespace gmpm
   std::vector<std::unique_ptr<MaterialModel<dim>>>
   create_material_models(const parameters::Materials &materials);
 
+  /** The fastest wave speed (121) of @p materials (m/s). */
+  template <int dim>
+  double
+  max_wave_speed(
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials);
+
   /** State variables per point of a run: the most any material needs. */
   template <int dim>
   unsigned int
