@@ -27,9 +27,9 @@ total=$(sed -n 's/^| Total wallclock time elapsed since start *| *\([0-9.e+]*\)s
 contact=$(sed -n 's/^| grain contact *| *[0-9]* *| *\([0-9.e+]*\)s.*/\1/p' log)
 # Columns (0-based): 1 time, 5 strain energy, 7 (E - E0) / E0.
 awk -v rate="$rate" -v total="$total" -v contact="$contact" -v vw="$weighting" '
-  !/^#/ { if ($6 > max_s) { max_s = $6; t_c = $2; e_c = $8 } t_end = $2; e_end = $8 }
+  NR > 1 { if ($6 > max_s) { max_s = $6; t_c = $2; e_c = $8 } t_end = $2; e_end = $8 }
   END {
     printf "volume weighting %s: %.3g particle-steps/s, grain contact %.1f %% of %.0f s\n", vw, rate, 100 * contact / total, total
     printf "max compression at t = %.3f s: (E - E0)/E0 = %+.2f %%\n", t_c, 100 * e_c
     printf "end, t = %.3f s: (E - E0)/E0 = %+.2f %%\n", t_end, 100 * e_end
-  }' collision/statistics
+  }' FS=, collision/statistics.csv

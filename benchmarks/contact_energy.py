@@ -78,9 +78,9 @@ end
 
 
 def table(path):
-    lines = open(path).read().splitlines()
-    names = [l for l in lines if l.startswith("#")][-1][1:].split()
-    data = np.loadtxt(path, ndmin=2)
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     return {name: data[:, i] for i, name in enumerate(names)}
 
 
@@ -96,7 +96,7 @@ def run(n, integrator, weighting, detection):
     start = time.time()
     subprocess.run([GMPM, prm], check=True, stdout=subprocess.DEVNULL)
     seconds = time.time() - start
-    s = table(os.path.join(directory, "statistics"))
+    s = table(os.path.join(directory, "statistics.csv"))
     touched = np.nonzero(s["contact_nodes"] > 0)[0]
     walls = np.nonzero(s["wall_nodes"] > 0)[0]
     last = len(s["time"]) - 1 if len(walls) == 0 else walls[0] - 1

@@ -52,10 +52,10 @@ def run(gmpm, work, name, text, output=""):
 
 
 def table(path):
-    """A statistics or grain statistics file as a dict of columns by name."""
-    names = [line.split()[2].rstrip(":") for line in open(path)
-             if re.match(r"#\s+\d+ ", line)]
-    data = np.loadtxt(path, ndmin=2)
+    """A statistics or grain statistics file (CSV) as a dict of columns by name."""
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     if data.shape[0] == 0 or data.shape[1] != len(names):
         sys.exit("%s: no rows, or %d columns for %d names" % (path, data.shape[1], len(names)))
     return {name: data[:, k] for k, name in enumerate(names)}
@@ -63,4 +63,4 @@ def table(path):
 
 def grain_table(directory):
     """The per-grain table of a run (Output/Write grain statistics)."""
-    return table(os.path.join(directory, "grain_statistics"))
+    return table(os.path.join(directory, "grain_statistics.csv"))

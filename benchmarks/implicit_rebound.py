@@ -33,6 +33,8 @@ import xml.etree.ElementTree as ET
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from wave_speed import decode  # noqa: E402
 
+import numpy as np
+
 from prm_text import last_settings_only
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -88,8 +90,8 @@ def run(gmpm, work, name, prm, replace, extra, end_time):
     start = time.monotonic()
     result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
     seconds = time.monotonic() - start
-    rows = [list(map(float, line.split())) for line in open(os.path.join(work, name, "statistics"))
-            if line.strip() and not line.startswith("#")]
+    rows = np.loadtxt(os.path.join(work, name, "statistics.csv"), delimiter=",", skiprows=1,
+                      ndmin=2).tolist()
     return result, seconds, rows
 
 

@@ -30,6 +30,8 @@ import subprocess
 import sys
 import tempfile
 
+import numpy as np
+
 from prm_text import last_settings_only
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -51,8 +53,8 @@ def run(gmpm, work, name, prm, replace, extra):
     finished = re.search(r"Finished: (\d+) steps .*; ([0-9.e+]+) particle-steps/s", result.stdout)
     n_points = int(re.search(r"(\d+) material points", result.stdout).group(1))
     steps, rate = int(finished.group(1)), float(finished.group(2))
-    rows = [list(map(float, line.split())) for line in open(os.path.join(work, name, "statistics"))
-            if line.strip() and not line.startswith("#")]
+    rows = np.loadtxt(os.path.join(work, name, "statistics.csv"), delimiter=",", skiprows=1,
+                      ndmin=2).tolist()
     return {"steps": steps, "seconds": n_points * steps / rate, "rows": rows,
             "evaluations": sum(r[26] for r in rows), "newton": sum(r[24] for r in rows),
             "linear": sum(r[25] for r in rows)}

@@ -58,7 +58,8 @@ def run(name, text):
             "  set Write grain statistics = true\n  set Progress interval = 0\nend\n"
             % os.path.join(OUT, name)))
     subprocess.run([GMPM, prm], check=True, stdout=subprocess.DEVNULL)
-    return np.loadtxt(os.path.join(OUT, name, "grain_statistics"), ndmin=2)
+    return np.loadtxt(os.path.join(OUT, name, "grain_statistics.csv"), delimiter=",",
+                      skiprows=1, ndmin=2)
 
 
 def resting():
@@ -146,7 +147,8 @@ end
 """ % (alpha, velocity, detection)
             name = "rebound_%s_%g_%s" % (velocity, alpha, detection.replace(" ", "_"))
             run(name, text)
-            st = np.loadtxt(os.path.join(OUT, name, "statistics"), ndmin=2)
+            st = np.loadtxt(os.path.join(OUT, name, "statistics.csv"), delimiter=",",
+                            skiprows=1, ndmin=2)
             E = st[:, 6]
             print("  %-11s %-11s alpha %-5g %.3f"
                   % (velocity, detection, alpha, np.abs(E - E[0]).max() / E[0]), flush=True)

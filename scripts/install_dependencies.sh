@@ -4,7 +4,8 @@
 # Only installs packages that are missing.
 set -euo pipefail
 
-packages=(libdeal.ii-dev numdiff cmake g++ make ccache python3 python3-numpy)
+packages=(libdeal.ii-dev numdiff cmake g++ make ccache python3 python3-numpy
+  python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

@@ -42,3 +42,28 @@ add_test(NAME tests/mutants_01
           $<TARGET_FILE:gmpm> ${PROJECT_SOURCE_DIR}/prm --per-scene 4 --jobs 1)
 # It runs for minutes on one core: start it first (COST) under ctest -j.
 set_tests_properties(tests/mutants_01 PROPERTIES TIMEOUT 1500 COST 10000)
+
+# The study driver on an analytic case (tests/study_01.py): momentum of a
+# box in free flight under gravity, exact in the scheme. It needs numpy and
+# matplotlib, which scripts/install_dependencies.sh installs for Debian's
+# python3 (another python3 first on the PATH, e.g. pyenv's, may lack them).
+find_program(GMPM_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT GMPM_DEBIAN_PYTHON3)
+  set(GMPM_DEBIAN_PYTHON3 ${Python3_EXECUTABLE})
+endif()
+add_test(NAME tests/study_01
+  COMMAND ${GMPM_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/study_01.py
+          $<TARGET_FILE:gmpm>)
+
+# Stability at the extremes (tests/stability_01.py): dt up to 100 dt_exp,
+# 1-4 points per cell, a 1000x stiffness contrast, an impact at 0.9 of the
+# wave speed, points on cell faces, a periodic crossing; 2D (stability_01)
+# and 3D (stability_02). Every case holds or stops with a clear message.
+add_test(NAME tests/stability_01
+  COMMAND ${GMPM_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/stability_01.py
+          $<TARGET_FILE:gmpm> --dim 2)
+add_test(NAME tests/stability_02
+  COMMAND ${GMPM_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/stability_01.py
+          $<TARGET_FILE:gmpm> --dim 3)
+set_tests_properties(tests/stability_01 tests/stability_02 PROPERTIES
+  LABELS stability)

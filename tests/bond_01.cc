@@ -131,7 +131,7 @@ end
       std::sin(angle) * offset[0] + (std::cos(angle) - 1) * offset[1];
     outcome.momentum    = max_momentum;
     outcome.debond_time = -1;
-    const StatisticsTable statistics("bond_01_output/statistics");
+    const StatisticsTable statistics("bond_01_output/statistics.csv");
     for (unsigned int r = 0; r < statistics.size(); ++r)
       if (statistics.at(r, "debonded_pairs") > 0 && outcome.debond_time < 0)
         outcome.debond_time = statistics.at(r, "time");

@@ -103,7 +103,7 @@ main(int argc, char **argv)
           previous_time = simulator.current_time();
         }
       const double          E1 = simulator.energy_balance().total();
-      const StatisticsTable statistics(name + "/statistics");
+      const StatisticsTable statistics(name + "/statistics.csv");
       deallog << integrator << ":" << std::endl;
       deallog << "  rows read: " << check(statistics.size() > 50) << std::endl;
       deallog << "  max E / E0 = " << max_energy / E0

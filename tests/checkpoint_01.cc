@@ -99,8 +99,8 @@ main(int argc, char **argv)
       const std::string name = implicit ? "implicit" : "explicit";
       uninterrupted(name, implicit, world);
       resumed(name, name + "_resumed", implicit, world);
-      const StatisticsTable full(name + "/statistics");
-      const StatisticsTable grains(name + "/grain_statistics");
+      const StatisticsTable full(name + "/statistics.csv");
+      const StatisticsTable grains(name + "/grain_statistics.csv");
       const unsigned int    half_step =
         std::stoul(checkpoints(name).front().substr(name.size() + 12, 7));
       deallog << name << ": " << full.size() - 1
@@ -110,12 +110,12 @@ main(int argc, char **argv)
               << full.back("plastic_dissipation") << " J/m" << std::endl;
       deallog << name << " resumed on as many ranks, identical to the "
               << "uninterrupted run: statistics "
-              << check(same_text(name + "/statistics",
-                                 name + "_resumed/statistics"))
+              << check(same_text(name + "/statistics.csv",
+                                 name + "_resumed/statistics.csv"))
               << ", grain statistics "
               << check(grains.size() > 0 &&
-                       same_text(name + "/grain_statistics",
-                                 name + "_resumed/grain_statistics"))
+                       same_text(name + "/grain_statistics.csv",
+                                 name + "_resumed/grain_statistics.csv"))
               << ", frames "
               << check(pvd_frames(name + "/particles.pvd") ==
                        pvd_frames(name + "_resumed/particles.pvd"))
@@ -131,26 +131,26 @@ main(int argc, char **argv)
           if (serial != MPI_COMM_NULL)
             MPI_Comm_free(&serial);
           const double tolerance = 1e-10, floor = 1e-3;
-          deallog << name << " resumed on 1 of 2 ranks, within " << tolerance
-                  << ": "
-                  << check(max_relative_difference(full,
-                                                   StatisticsTable(
-                                                     name + "_2to1/statistics"),
-                                                   floor) <= tolerance &&
-                           max_relative_difference(
-                             grains,
-                             StatisticsTable(name + "_2to1/grain_statistics"),
-                             floor) <= tolerance)
-                  << "; a 1-rank run resumed on 2 ranks: "
-                  << check(max_relative_difference(
-                             StatisticsTable(name + "_serial/statistics"),
-                             StatisticsTable(name + "_1to2/statistics"),
-                             floor) <= tolerance &&
-                           max_relative_difference(
-                             StatisticsTable(name + "_serial/grain_statistics"),
-                             StatisticsTable(name + "_1to2/grain_statistics"),
-                             floor) <= tolerance)
-                  << std::endl;
+          deallog
+            << name << " resumed on 1 of 2 ranks, within " << tolerance << ": "
+            << check(max_relative_difference(full,
+                                             StatisticsTable(
+                                               name + "_2to1/statistics.csv"),
+                                             floor) <= tolerance &&
+                     max_relative_difference(
+                       grains,
+                       StatisticsTable(name + "_2to1/grain_statistics.csv"),
+                       floor) <= tolerance)
+            << "; a 1-rank run resumed on 2 ranks: "
+            << check(max_relative_difference(
+                       StatisticsTable(name + "_serial/statistics.csv"),
+                       StatisticsTable(name + "_1to2/statistics.csv"),
+                       floor) <= tolerance &&
+                     max_relative_difference(
+                       StatisticsTable(name + "_serial/grain_statistics.csv"),
+                       StatisticsTable(name + "_1to2/grain_statistics.csv"),
+                       floor) <= tolerance)
+            << std::endl;
         }
     }
 }

@@ -147,7 +147,7 @@ main(int argc, char **argv)
             << check(Utilities::MPI::min(signal, MPI_COMM_WORLD) == SIGTERM)
             << std::endl;
   }
-  const StatisticsTable stopped("stopped/statistics");
+  const StatisticsTable stopped("stopped/statistics.csv");
   std::string           pvd = root ? file_text("stopped/particles.pvd") : "";
   pvd                       = Utilities::MPI::broadcast(MPI_COMM_WORLD, pvd, 0);
   unsigned int listed       = 0;
@@ -170,8 +170,8 @@ main(int argc, char **argv)
   run("stopped.prm", left.front());
   deallog << "resumed after SIGTERM, statistics identical to the "
              "uninterrupted run: "
-          << check(root ? file_text("stopped/statistics") ==
-                            file_text("uninterrupted/statistics") :
+          << check(root ? file_text("stopped/statistics.csv") ==
+                            file_text("uninterrupted/statistics.csv") :
                           true)
           << ", frames identical: "
           << check(root ? pvd_frames("stopped/particles.pvd") ==

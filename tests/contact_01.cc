@@ -95,7 +95,7 @@ end
     const auto s1 = gmpm::measure_grain_motion(simulator.material_points(), 2);
 
     // The last statistics row holds the accumulated normal contact work.
-    const StatisticsTable statistics("contact_01_output/statistics");
+    const StatisticsTable statistics("contact_01_output/statistics.csv");
     const double          contact_nodes = statistics.back("contact_nodes");
     const double          normal_work = statistics.back("normal_contact_work");
 

@@ -104,7 +104,7 @@ end
     } while (simulator.advance());
     simulator.finish();
 
-    const StatisticsTable s(name + "/statistics");
+    const StatisticsTable s(name + "/statistics.csv");
     unsigned int          first_wall = s.size(), last_contact = 0;
     for (unsigned int r = 0; r < s.size(); ++r)
       {

@@ -64,7 +64,7 @@ main(int argc, char **argv)
       const double dy_upper =
         end[1].centre_of_mass[1] - start[1].centre_of_mass[1];
       const double dy = (end[0].mass * dy_lower + end[1].mass * dy_upper) / M;
-      const StatisticsTable statistics(name + "/statistics");
+      const StatisticsTable statistics(name + "/statistics.csv");
       deallog << integrator << ":" << std::endl;
       deallog << "  rows read: " << check(statistics.size() > 100) << std::endl;
       deallog << "  sag of the pair / d = " << -dy / d

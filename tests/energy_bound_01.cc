@@ -43,7 +43,7 @@ main(int argc, char **argv)
     gmpm::Simulator<2> simulator(slow, MPI_COMM_WORLD);
     simulator.run();
   }
-  const StatisticsTable table("energy_bound_01_slow/statistics");
+  const StatisticsTable table("energy_bound_01_slow/statistics.csv");
   double                max_excess = -1, max_wall_nodes = 0;
   for (unsigned int i = 0; i < table.size(); ++i)
     {

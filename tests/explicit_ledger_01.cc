@@ -40,7 +40,7 @@ namespace
     prm.read(name + ".prm");
     gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
     simulator.run();
-    return StatisticsTable(name + "/statistics");
+    return StatisticsTable(name + "/statistics.csv");
   }
 
 

@@ -103,7 +103,7 @@ end
                        std::abs(v_end - v0) < 1e-3 * v0)
               << std::endl;
 
-    const StatisticsTable statistics("friction_01_output/statistics");
+    const StatisticsTable statistics("friction_01_output/statistics.csv");
     const double kinetic_lost = statistics.at(0, "particle_kinetic_energy") -
                                 statistics.back("particle_kinetic_energy");
     const double dissipated = statistics.back("friction_dissipation");

@@ -60,7 +60,7 @@ namespace
   std::map<unsigned int, GrainHistory>
   read_grains(const std::string &name)
   {
-    const StatisticsTable                table(name + "/grain_statistics");
+    const StatisticsTable                table(name + "/grain_statistics.csv");
     std::map<unsigned int, GrainHistory> grains;
     for (unsigned int r = 0; r < table.size(); ++r)
       {

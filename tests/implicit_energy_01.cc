@@ -38,7 +38,7 @@ main(int argc, char **argv)
     }
   const gmpm::RunSummary summary = simulator.finish();
 
-  const StatisticsTable statistics("implicit_energy_01/statistics");
+  const StatisticsTable statistics("implicit_energy_01/statistics.csv");
   const unsigned int    impacts = wall_impacts(statistics);
   const double          balance = statistics.back("energy_balance");
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)

@@ -35,7 +35,7 @@ main(int argc, char **argv)
     }
   simulator.finish();
 
-  const StatisticsTable statistics("implicit_energy_02/statistics");
+  const StatisticsTable statistics("implicit_energy_02/statistics.csv");
   const unsigned int    impacts  = wall_impacts(statistics);
   const double theta_dissipation = statistics.back("theta_dissipation");
   deallog << "wall impacts: " << impacts << ", >= 3: " << check(impacts >= 3)

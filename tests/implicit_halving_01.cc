@@ -30,7 +30,7 @@ main(int argc, char **argv)
 
   const double dt_exp =
     0.25 * (1.38006e-4 / 17) / std::sqrt((11.36e9 + 4. / 3 * 7.48e9) / 1900);
-  const StatisticsTable statistics("implicit_halving_01/statistics");
+  const StatisticsTable statistics("implicit_halving_01/statistics.csv");
   const bool            converged      = all_steps_converged(statistics, 1e-6);
   bool                  halved_shorter = true;
   unsigned int          halvings       = 0;

@@ -83,7 +83,7 @@ main(int argc, char **argv)
                              (simulator.energy_balance().momentum - P0).norm());
       const auto motion =
         gmpm::measure_grain_motion(simulator.material_points(), 2);
-      const StatisticsTable statistics(name + "/statistics");
+      const StatisticsTable statistics(name + "/statistics.csv");
       unsigned int          contact_steps = 0;
       for (unsigned int i = 1; i < statistics.size(); ++i)
         contact_steps += statistics.at(i, "contact_nodes") > 0;

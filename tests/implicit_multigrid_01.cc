@@ -60,7 +60,7 @@ run(const std::string &preconditioner, const std::string &name)
       r.bounded && simulator.energy_balance().total() <= E0 * (1 + 1e-6);
   r.summary = simulator.finish();
 
-  const StatisticsTable statistics(name + "/statistics");
+  const StatisticsTable statistics(name + "/statistics.csv");
   r.converged        = all_steps_converged(statistics, 1e-6);
   r.energy           = statistics.back("total_energy") / E0;
   r.initial_momentum = std::abs(statistics.at(0, "momentum_x"));

@@ -75,7 +75,7 @@ subsection Implicit solver
   while (simulator.advance())
     ;
   const gmpm::RunSummary summary = simulator.finish();
-  const StatisticsTable  statistics(name + "/statistics");
+  const StatisticsTable  statistics(name + "/statistics.csv");
   converged = all_steps_converged(statistics, 1e-6) && summary.halvings == 0;
   return double(summary.linear_iterations) / summary.newton_iterations;
 }

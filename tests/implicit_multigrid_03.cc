@@ -72,7 +72,7 @@ subsection Implicit solver
   while (simulator.advance())
     ;
   const gmpm::RunSummary summary = simulator.finish();
-  const StatisticsTable  statistics(name + "/statistics");
+  const StatisticsTable  statistics(name + "/statistics.csv");
   return {double(summary.linear_iterations) / summary.newton_iterations,
           summary.halvings,
           all_steps_converged(statistics, 1e-6)};

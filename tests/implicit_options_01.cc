@@ -39,7 +39,7 @@ main(int argc, char **argv)
         bounded =
           bounded && simulator.energy_balance().total() <= E0 * (1 + 1e-6);
       const gmpm::RunSummary summary = simulator.finish();
-      const StatisticsTable  statistics(name + "/statistics");
+      const StatisticsTable  statistics(name + "/statistics.csv");
       const bool             converged = all_steps_converged(statistics, 1e-6);
       const double           balance   = statistics.back("energy_balance");
       deallog << title << ": end reached "

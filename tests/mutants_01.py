@@ -112,11 +112,11 @@ def finite_statistics(directory):
     """False if a statistics file of the run holds nan or inf."""
     for root, _, files in os.walk(directory):
         for f in files:
-            if f.startswith("statistics") or f.startswith("grain_statistics"):
+            # The statistics tables (the histograms' overflow bin ends at inf).
+            if f.startswith(("statistics", "grain_statistics")) and f.endswith(".csv"):
                 with open(os.path.join(root, f), errors="replace") as s:
                     for line in s:
-                        if not line.startswith("#") and re.search(
-                                r"\b(nan|inf)\b", line, re.I):
+                        if re.search(r"\b(nan|inf)\b", line, re.I):
                             return False
     return True
 

@@ -41,9 +41,11 @@ main(int argc, char **argv)
   unsigned int rows  = 0;
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     {
-      std::ifstream statistics("nonfinite_01/statistics");
+      std::ifstream statistics("nonfinite_01/statistics.csv");
+      std::string   header;
+      std::getline(statistics, header);
       for (std::string line; std::getline(statistics, line);)
-        rows += !line.empty() && line[0] != '#';
+        rows += !line.empty();
     }
   deallog << "stops on every rank naming grid_kinetic_energy, step and time: "
           << check(Utilities::MPI::min(named ? 1u : 0u, MPI_COMM_WORLD) == 1)

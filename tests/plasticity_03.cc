@@ -40,7 +40,7 @@ namespace
     gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
     simulator.run();
 
-    const StatisticsTable statistics(name + "/statistics");
+    const StatisticsTable statistics(name + "/statistics.csv");
     const double          bound    = 2. / std::sqrt(3.) * 300e6;
     bool                  monotone = true, bounded = true;
     double                max_balance = 0;

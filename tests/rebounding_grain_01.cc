@@ -27,7 +27,7 @@ main(int argc, char **argv)
   gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
   simulator.run();
 
-  const StatisticsTable statistics("rebounding_grain_01/statistics");
+  const StatisticsTable statistics("rebounding_grain_01/statistics.csv");
   const double          E0 = statistics.at(0, "total_energy");
   const double          p0 = statistics.at(0, "momentum_x");
   const double          dx = 1.38006e-4 / 17;

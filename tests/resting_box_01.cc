@@ -88,7 +88,7 @@ namespace
       std::abs(gmpm::measure_grain_motion(simulator.material_points(), 1)[0]
                  .centre_of_mass[0] -
                x_half);
-    const StatisticsTable statistics(name + "/statistics");
+    const StatisticsTable statistics(name + "/statistics.csv");
     for (unsigned int i = 1; i < statistics.size(); ++i)
       r.steps_without_contact += statistics.at(i, "wall_nodes") == 0;
     r.n_steps = statistics.size() - 1;

@@ -1,9 +1,10 @@
 #ifndef gmpm_tests_statistics_table_h
 #define gmpm_tests_statistics_table_h
 
-// A statistics file of a run (Output/Statistics file or grain_statistics)
-// read back by column name: rank 0 reads it and every rank gets the same
-// table, so a check fails on missing data on any number of ranks.
+// A statistics file of a run (Output/Statistics file or
+// grain_statistics.csv, CSV with a header row) read back by column name: rank 0
+// reads it and every rank gets the same table, so a check fails on missing data
+// on any number of ranks.
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -87,29 +88,38 @@ private:
     return it - names.begin();
   }
 
-  // The header's last '#' line lists the column names; data rows follow.
+  // CSV: the header row lists the column names; data rows follow.
   std::string
   read(const std::string &file)
   {
     std::ifstream in(file);
     if (!in)
       return "cannot read the statistics file <" + file + ">";
-    std::string line, last_comment;
+    const auto split = [](const std::string &line) {
+      std::vector<std::string> fields;
+      std::istringstream       row(line);
+      for (std::string field; std::getline(row, field, ',');)
+        fields.push_back(field);
+      return fields;
+    };
+    std::string line;
+    if (std::getline(in, line))
+      names = split(line);
     while (std::getline(in, line))
-      if (!line.empty() && line[0] == '#')
-        last_comment = line.substr(1);
-      else if (!line.empty())
+      if (!line.empty())
         {
-          std::istringstream row(line);
           rows.emplace_back();
-          double x;
-          while (row >> x)
-            rows.back().push_back(x);
+          for (const std::string &field : split(line))
+            try
+              {
+                rows.back().push_back(std::stod(field));
+              }
+            catch (const std::exception &)
+              {
+                return "row " + std::to_string(rows.size() - 1) + " of <" +
+                       file + "> holds '" + field + "', not a number";
+              }
         }
-    std::istringstream header(last_comment);
-    std::string        name;
-    while (header >> name)
-      names.push_back(name);
     if (names.empty())
       return "no column names in <" + file + ">";
     if (rows.empty())

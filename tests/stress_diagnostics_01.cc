@@ -8,8 +8,9 @@
 // - the volume-weighted histogram (Fig. 15): its area fractions sum to 1,
 //   the mean, maximum and fraction above the threshold are exact, values
 //   past the last bin land in the overflow line, and two frames
-//   accumulate to the frame-count-weighted result; the written table
-//   reads back the same fractions.
+//   accumulate to the frame-count-weighted result; the written CSV table
+//   (header lower_Pa,upper_Pa,area_fraction) reads back the same
+//   fractions, and its summary file the same mean.
 
 #include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/materials/linear_elastic.h>
@@ -103,20 +104,26 @@ main(int argc, char **argv)
                    accumulated.n_frames() == 2)
           << std::endl;
 
-  accumulated.write("histogram.txt", "test", MPI_COMM_WORLD);
+  accumulated.write("histogram.csv", "test", MPI_COMM_WORLD);
   MPI_Barrier(MPI_COMM_WORLD);
-  std::ifstream       in("histogram.txt");
+  std::ifstream       in("histogram.csv");
   std::string         line;
   std::vector<double> fraction;
+  std::getline(in, line);
+  deallog << "CSV header: " << line << std::endl;
   while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#')
-      {
-        std::istringstream row(line);
-        std::string        lower, upper;
-        double             f;
-        row >> lower >> upper >> f;
-        fraction.push_back(f);
-      }
+    if (!line.empty())
+      fraction.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  std::ifstream summary("histogram_summary.txt");
+  std::string   mean_entry;
+  while (std::getline(summary, line))
+    if (line.rfind("mean_Pa = ", 0) == 0)
+      mean_entry = line.substr(10);
+  deallog << "summary mean_Pa = " << mean_entry << ", the mean: "
+          << check(!mean_entry.empty() &&
+                   std::abs(std::stod(mean_entry) - accumulated.mean()) <
+                     1e-7 * accumulated.mean())
+          << std::endl;
   double sum = 0;
   for (const double f : fraction)
     sum += f;

@@ -94,8 +94,11 @@ main(int argc, char **argv)
     const std::vector<std::string> names = frame.get_dataset_names();
     const unsigned int             mass_row =
       std::find(names.begin(), names.end(), "mass") - names.begin();
-    bool         rows_match = mass_row < names.size();
-    unsigned int k          = 0;
+    const unsigned int velocity_row =
+      std::find(names.begin(), names.end(), "velocity") - names.begin();
+    bool rows_match =
+      mass_row < names.size() && velocity_row + 1 < names.size();
+    unsigned int k = 0;
     for (const auto &p : simulator.material_points().handler())
       {
         const auto   &patch = frame.get_patches()[k++];
@@ -106,8 +109,8 @@ main(int argc, char **argv)
         };
         rows_match = rows_match && patch.data.n_rows() == names.size() &&
                      same(patch.data(mass_row, 0), q[PP::mass]) &&
-                     same(patch.data(1, 0), q[PP::velocity]) &&
-                     same(patch.data(2, 0), q[PP::velocity + 1]);
+                     same(patch.data(velocity_row, 0), q[PP::velocity]) &&
+                     same(patch.data(velocity_row + 1, 0), q[PP::velocity + 1]);
       }
     deallog << "particle output: one row per name, mass and velocity rows "
                "are the points' values: "

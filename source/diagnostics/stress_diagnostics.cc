@@ -1,5 +1,6 @@
 #include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/io/collective_check.h>
+#include <gmpm/io/statistics_file.h>
 
 #include <cmath>
 #include <filesystem>
@@ -31,6 +32,7 @@ namespace gmpm
     result.difference     = 2 * radius;
     result.von_mises      = std::sqrt(1.5) * deviator(full).norm();
     result.plastic_strain = model.equivalent_plastic_strain(state);
+    result.full           = full;
     return result;
   }
 
@@ -150,28 +152,37 @@ namespace gmpm
     std::string failure;
     if (Utilities::MPI::this_mpi_process(communicator) == 0)
       {
-        const std::string partial = filename + ".partial";
+        const std::string summary = side_file(filename, "_summary.txt");
         {
-          std::ofstream out(partial);
-          out << std::setprecision(8);
-          out << "# Volume-weighted histogram of the in-plane principal stress "
-                 "difference sigma_1 - sigma_2 (Fig. 15)\n"
-              << "# " << description << '\n'
-              << "# frames " << frames << ", grain area (volume) summed "
-              << total_area << '\n'
-              << "# mean " << mean() << " Pa, maximum " << max_difference
-              << " Pa, fraction above " << threshold << " Pa "
-              << fraction_above_threshold() << '\n'
-              << "# lower_Pa upper_Pa area_fraction\n";
-          const double scale = total_area > 0 ? 1. / total_area : 0.;
-          for (unsigned int b = 0; b < area.size(); ++b)
-            out << b * bin_width << ' ' << (b + 1) * bin_width << ' '
-                << area[b] * scale << '\n';
-          out << area.size() * bin_width << " inf " << overflow_area * scale
-              << '\n';
-          out.flush();
-          failure = write_failure(out, partial);
+          std::ofstream out(summary);
+          out << std::setprecision(8)
+              << "Volume-weighted histogram of the in-plane principal stress "
+                 "difference sigma_1 - sigma_2 (Fig. 15), "
+              << description << '\n'
+              << "frames = " << frames << '\n'
+              << "grain_area = " << total_area << '\n'
+              << "mean_Pa = " << mean() << '\n'
+              << "maximum_Pa = " << max_difference << '\n'
+              << "threshold_Pa = " << threshold << '\n'
+              << "fraction_above_threshold = " << fraction_above_threshold()
+              << '\n'
+              << std::flush;
+          failure = write_failure(out, summary);
         }
+        const std::string partial = filename + ".partial";
+        if (failure.empty())
+          {
+            std::ofstream out(partial);
+            out << std::setprecision(8) << "lower_Pa,upper_Pa,area_fraction\n";
+            const double scale = total_area > 0 ? 1. / total_area : 0.;
+            for (unsigned int b = 0; b < area.size(); ++b)
+              out << b * bin_width << ',' << (b + 1) * bin_width << ','
+                  << area[b] * scale << '\n';
+            out << area.size() * bin_width << ",inf," << overflow_area * scale
+                << '\n';
+            out.flush();
+            failure = write_failure(out, partial);
+          }
         if (failure.empty())
           std::filesystem::rename(partial, filename);
       }

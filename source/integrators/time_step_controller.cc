@@ -77,6 +77,14 @@ namespace gmpm
 
 
   template <int dim>
+  double
+  TimeStepController<dim>::cfl_step() const
+  {
+    return cfl_time_step;
+  }
+
+
+  template <int dim>
   void
   TimeStepController<dim>::step_taken(const StepReport &report)
   {

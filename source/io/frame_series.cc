@@ -22,8 +22,10 @@ namespace gmpm
 
   template <int dim, int spacedim>
   void
-  FrameSeries::write_frame(const DataOutInterface<dim, spacedim> &data,
-                           const double                           time)
+  FrameSeries::write_frame(
+    DataOutInterface<dim, spacedim>          &data,
+    const double                              time,
+    const std::map<std::string, std::string> &physical_units)
   {
     const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
     const unsigned int rank    = Utilities::MPI::this_mpi_process(communicator);
@@ -34,6 +36,13 @@ namespace gmpm
         write_hdf5_frame(data, stem + ".h5", time);
         return;
       }
+    data.set_flags(
+      DataOutBase::VtkFlags(time,
+                            frames.size(),
+                            true,
+                            DataOutBase::VtkFlags::best_compression,
+                            false,
+                            physical_units));
 
     std::string record, failure;
     if (n_ranks == 1)
@@ -106,11 +115,19 @@ namespace gmpm
 
 
   template void
-  FrameSeries::write_frame<0, 2>(const DataOutInterface<0, 2> &, const double);
+  FrameSeries::write_frame<0, 2>(DataOutInterface<0, 2> &,
+                                 const double,
+                                 const std::map<std::string, std::string> &);
   template void
-  FrameSeries::write_frame<0, 3>(const DataOutInterface<0, 3> &, const double);
+  FrameSeries::write_frame<0, 3>(DataOutInterface<0, 3> &,
+                                 const double,
+                                 const std::map<std::string, std::string> &);
   template void
-  FrameSeries::write_frame<2, 2>(const DataOutInterface<2, 2> &, const double);
+  FrameSeries::write_frame<2, 2>(DataOutInterface<2, 2> &,
+                                 const double,
+                                 const std::map<std::string, std::string> &);
   template void
-  FrameSeries::write_frame<3, 3>(const DataOutInterface<3, 3> &, const double);
+  FrameSeries::write_frame<3, 3>(DataOutInterface<3, 3> &,
+                                 const double,
+                                 const std::map<std::string, std::string> &);
 } // namespace gmpm

@@ -47,7 +47,10 @@ namespace gmpm
       std::vector<DataComponentInterpretation::DataComponentInterpretation>(
         dim, DataComponentInterpretation::component_is_part_of_vector));
     data_out.build_patches();
-    series.write_frame(data_out, time);
+    series.write_frame(data_out,
+                       time,
+                       {{"nodal_mass", dim == 2 ? "kg/m" : "kg"},
+                        {"center_of_mass_velocity", "m/s"}});
   }
 
 

@@ -20,7 +20,7 @@ namespace gmpm
     namespace fs = std::filesystem;
 
     const std::regex frame_file(
-      R"((particles|grid)-(\d+)(\.\d+)?\.(vtu|pvtu|h5)|stress_histogram\.(\d+)\.txt)");
+      R"((particles|grid)-(\d+)(\.\d+)?\.(vtu|pvtu|h5)|stress_histogram\.(\d+)(\.csv|_summary\.txt))");
     const std::regex checkpoint_file(R"(checkpoint-(\d+)\.h5(\.tmp)?)");
 
     /** The checkpoints of @p directory by step (a .tmp file is step -1). */
@@ -84,7 +84,10 @@ namespace gmpm
                 }
             }
           if (first_stale_frame == 0)
-            fs::remove(directory + "/stress_histogram_accumulated.txt");
+            for (const char *name :
+                 {"/stress_histogram_accumulated.csv",
+                  "/stress_histogram_accumulated_summary.txt"})
+              fs::remove(directory + name);
           for (const auto &[step, path] : checkpoints(directory))
             if (!resumed_step || step < 0 || step > *resumed_step)
               fs::remove(path);

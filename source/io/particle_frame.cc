@@ -34,14 +34,19 @@ namespace gmpm
         patch.vertices[0] = particle.get_location();
         patch.patch_index = patches.size();
         patch.data.reinit(n_data, 1);
-        const double      *q = particle.get_properties().data();
-        const PointStress &p = stress[patches.size()];
-        unsigned int       r = 0;
-        patch.data(r++, 0)   = q[PP::grain];
+        const double      *q     = particle.get_properties().data();
+        const PointStress &p     = stress[patches.size()];
+        const unsigned int grain = static_cast<unsigned int>(q[PP::grain]);
+        unsigned int       r     = 0;
+        patch.data(r++, 0)       = grain;
+        patch.data(r++, 0)       = grain_material[grain];
         for (unsigned int d = 0; d < dim; ++d)
           patch.data(r++, 0) = q[PP::velocity + d];
         for (unsigned int k = 0; k < PP::n_sym; ++k)
           patch.data(r++, 0) = q[PP::stress + k];
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            patch.data(r++, 0) = p.full[i][j];
         patch.data(r++, 0) = p.sigma_1;
         patch.data(r++, 0) = p.sigma_2;
         patch.data(r++, 0) = p.difference;
@@ -72,11 +77,13 @@ namespace gmpm
   std::vector<std::string>
   ParticleFrame<dim>::get_dataset_names() const
   {
-    std::vector<std::string> names = {"grain"};
+    std::vector<std::string> names = {"grain", "material"};
     for (unsigned int d = 0; d < dim; ++d)
       names.emplace_back("velocity");
     for (const std::string &s : symmetric_tensor_names<dim>("stress_"))
       names.push_back(s);
+    for (unsigned int k = 0; k < 9; ++k)
+      names.emplace_back("stress");
     names.emplace_back("principal_stress_1");
     names.emplace_back("principal_stress_2");
     names.emplace_back("principal_stress_difference");
@@ -97,11 +104,38 @@ namespace gmpm
                DataComponentInterpretation::DataComponentInterpretation>>
   ParticleFrame<dim>::get_nonscalar_data_ranges() const
   {
-    return {std::make_tuple(
-      1,
-      dim,
-      std::string("velocity"),
-      DataComponentInterpretation::component_is_part_of_vector)};
+    using PP = PointProperties<dim>;
+    return {
+      std::make_tuple(2,
+                      1 + dim,
+                      std::string("velocity"),
+                      DataComponentInterpretation::component_is_part_of_vector),
+      std::make_tuple(
+        2 + dim + PP::n_sym,
+        2 + dim + PP::n_sym + 8,
+        std::string("stress"),
+        DataComponentInterpretation::component_is_part_of_tensor)};
+  }
+
+
+  template <int dim>
+  std::map<std::string, std::string>
+  ParticleFrame<dim>::physical_units()
+  {
+    std::map<std::string, std::string> units = {
+      {"velocity", "m/s"},
+      {"stress", "Pa"},
+      {"principal_stress_1", "Pa"},
+      {"principal_stress_2", "Pa"},
+      {"principal_stress_difference", "Pa"},
+      {"von_mises_stress", "Pa"},
+      {"equivalent_plastic_strain", "dimensionless"},
+      {"fringe", "dimensionless"},
+      {"volume", dim == 2 ? "m**2/m" : "m**3"},
+      {"mass", dim == 2 ? "kg/m" : "kg"}};
+    for (const std::string &s : symmetric_tensor_names<dim>("stress_"))
+      units[s] = "Pa";
+    return units;
   }
 
 

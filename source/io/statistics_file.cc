@@ -16,28 +16,49 @@ namespace gmpm
 
   namespace
   {
-    /** The '#' lines documenting each column, then the names. */
+    /** The documentation of each column: number, name, meaning, unit. */
     std::string
-    header_of(const Statistics &columns, const std::string &title)
+    documentation_of(const Statistics &columns, const std::string &title)
     {
       std::ostringstream out;
-      out << "# " << title << "; columns:\n";
+      out << title << "; columns:\n";
       const std::vector<Statistics::Entry> &entries = columns.entries();
       for (unsigned int c = 0; c < entries.size(); ++c)
         {
-          out << "# " << std::setw(2) << c + 1 << ' ' << entries[c].name << ": "
+          out << std::setw(2) << c + 1 << ' ' << entries[c].name << ": "
               << entries[c].documentation;
           if (!entries[c].unit.empty())
             out << " (" << entries[c].unit << ')';
           out << '\n';
         }
-      out << '#';
-      for (const Statistics::Entry &c : entries)
-        out << ' ' << c.name;
-      out << '\n';
       return out.str();
     }
+
+
+    /** The CSV header row: the column names. */
+    std::string
+    header_of(const Statistics &columns)
+    {
+      std::string header;
+      for (const Statistics::Entry &c : columns.entries())
+        header += (header.empty() ? "" : ",") + c.name;
+      return header + '\n';
+    }
   } // namespace
+
+
+  std::string
+  side_file(const std::string &filename, const std::string &ending)
+  {
+    const std::string suffix = ".csv";
+    const bool        is_csv = filename.size() > suffix.size() &&
+                        filename.compare(filename.size() - suffix.size(),
+                                         suffix.size(),
+                                         suffix) == 0;
+    return (is_csv ? filename.substr(0, filename.size() - suffix.size()) :
+                     filename) +
+           ending;
+  }
 
 
   StatisticsFile::StatisticsFile(
@@ -54,10 +75,17 @@ namespace gmpm
     , is_root(Utilities::MPI::this_mpi_process(communicator) == 0)
   {
     AssertThrow(columns.entries().front().name == "step", ExcInternalError());
-    collective_check(is_root ?
-                       open(header_of(columns, title), continue_after_step) :
-                       "",
-                     communicator);
+    std::string failure;
+    if (is_root)
+      {
+        const std::string documentation = side_file(filename, "_columns.txt");
+        std::ofstream     side(documentation);
+        side << documentation_of(columns, title) << std::flush;
+        failure = write_failure(side, documentation);
+        if (failure.empty())
+          failure = open(header_of(columns), continue_after_step);
+      }
+    collective_check(failure, communicator);
   }
 
 
@@ -74,11 +102,11 @@ namespace gmpm
     // The rows the resumed run repeats are dropped, via a temporary file.
     std::ifstream in(filename);
     std::string   line, old_header, rows;
+    if (std::getline(in, line))
+      old_header = line + '\n';
     while (std::getline(in, line))
-      if (!line.empty() && line[0] == '#')
-        old_header += line + '\n';
-      else if (!line.empty() &&
-               std::strtod(line.c_str(), nullptr) <= *continue_after_step)
+      if (!line.empty() &&
+          std::strtod(line.c_str(), nullptr) <= *continue_after_step)
         rows += line + '\n';
     if (old_header != header)
       return "The statistics file <" + filename +
@@ -112,7 +140,7 @@ namespace gmpm
       {
         out << std::setprecision(precision);
         for (unsigned int c = 0; c < values.size(); ++c)
-          out << (c ? " " : "") << values[c].value;
+          out << (c ? "," : "") << values[c].value;
         out << '\n' << std::flush;
       }
     collective_check(is_root ? write_failure(out, filename) : "", communicator);

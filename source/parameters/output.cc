@@ -43,11 +43,13 @@ namespace gmpm
                           "Write grid-NNNNN.vtu (.pvtu) frames with nodal "
                           "mass and centre-of-mass velocity, and grid.pvd.");
         prm.declare_entry("Statistics file",
-                          "statistics",
+                          "statistics.csv",
                           Patterns::Anything(),
-                          "Name of the statistics table (one row per "
-                          "statistics step, columns documented in its "
-                          "header) inside the output directory.");
+                          "Name of the statistics table inside the output "
+                          "directory: CSV with one header row of column "
+                          "names and one row per statistics step; the "
+                          "meaning and unit of each column are in the side "
+                          "file NAME_columns.txt (NAME without '.csv').");
         prm.declare_entry("Statistics interval",
                           "1",
                           Patterns::Integer(1),
@@ -57,7 +59,7 @@ namespace gmpm
           "Write grain statistics",
           "false",
           Patterns::Bool(),
-          "Also write grain_statistics in the output directory: at every "
+          "Also write grain_statistics.csv (and grain_statistics_columns.txt) in the output directory: at every "
           "statistics row, one row per grain with, from the material points, "
           "its mass (kg; kg/m in 2D), centre of mass (m), centre-of-mass "
           "velocity (m/s), angular momentum about the centre of mass "

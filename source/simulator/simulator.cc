@@ -157,6 +157,75 @@ namespace gmpm
 
   template <int dim>
   void
+  Simulator<dim>::report_time_scales() const
+  {
+    // The grains that deform: driven grains (pistons) are rigid.
+    double grain_size = 0;
+    for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
+      if (!prescribed_motion.is_driven(g))
+        {
+          const auto box = prm.grains.grains[g].bounding_box();
+          for (unsigned int d = 0; d < dim; ++d)
+            grain_size = std::max(grain_size, box.second[d] - box.first[d]);
+        }
+    const double wave_crossing = grain_size / max_wave_speed(materials);
+
+    // The fastest wall or driven grain over the run, sampled at 101 times;
+    // sampling stops at a non-finite velocity, which the run reports when
+    // it gets there.
+    double driver_speed = 0;
+    try
+      {
+        for (unsigned int k = 0; k <= 100; ++k)
+          {
+            step_context.set_time(prm.time.end_time * k / 100.);
+            driver_speed = std::max(driver_speed, walls.max_speed());
+            for (unsigned int g = 0; g < grains.size(); ++g)
+              if (prescribed_motion.is_driven(g))
+                driver_speed =
+                  std::max(driver_speed, prescribed_motion.velocity(g).norm());
+          }
+      }
+    catch (const ExceptionBase &)
+      {}
+    step_context.set_time(0);
+
+    std::ostringstream loading;
+    double             loading_time = 0;
+    if (driver_speed > 0)
+      {
+        loading_time = grain_size / driver_speed;
+        loading << loading_time << " s (a grain size at the fastest wall or "
+                << "driven grain, " << driver_speed << " m/s)";
+      }
+    else if (prm.time.gravity.norm() > 0)
+      {
+        loading_time = std::sqrt(2 * grain_size / prm.time.gravity.norm());
+        loading << loading_time << " s (free fall over a grain size)";
+      }
+    else
+      loading << "none (no walls move, no grain is driven, no gravity)";
+    if (loading_time > prm.time.end_time)
+      {
+        loading_time = prm.time.end_time;
+        loading << ", the run ends earlier, at " << loading_time << " s";
+      }
+    pcout << "Time scales: explicit dt (Eq. (122)) "
+          << time_step_controller.cfl_step()
+          << " s; wave crossing of the largest grain (" << grain_size << " m) "
+          << wave_crossing << " s; loading " << loading.str() << std::endl;
+    if (prm.time.integrator == parameters::Integrator::explicit_leapfrog &&
+        loading_time >= 100 * wave_crossing)
+      pcout << "The loading is " << loading_time / wave_crossing
+            << " times slower than a wave crossing: the implicit integrator "
+               "('Time integration/Integrator = implicit' with a 'Maximum "
+               "time step factor' of 10 or more) is likely cheaper."
+            << std::endl;
+  }
+
+
+  template <int dim>
+  void
   Simulator<dim>::fill_statistics(const double              dt,
                                   const EnergyBalance<dim> &energy,
                                   const StepReport         &report)
@@ -202,9 +271,7 @@ namespace gmpm
     s.set("dissipated_energy", dissipated);
     s.set("energy_balance",
           energy_scale > 0 ?
-            (E + dissipated - ledger_totals.normal_work -
-             ledger_totals.bond_work - ledger_totals.gravity_work -
-             ledger_totals.driven_grain_work - initial_energy) /
+            (E + dissipated - ledger_totals.work() - initial_energy) /
               energy_scale :
             0.);
     s.set("newton_iterations", report.solver.newton_iterations);
@@ -230,18 +297,21 @@ namespace gmpm
   Simulator<dim>::write_frames(const double time)
   {
     if (particle_series)
-      particle_series->write_frame(
-        ParticleFrame<dim>(points,
-                           materials,
-                           prm.grain_material,
-                           prm.stress_diagnostics.fringe_order),
-        time);
+      {
+        ParticleFrame<dim> frame(points,
+                                 materials,
+                                 prm.grain_material,
+                                 prm.stress_diagnostics.fringe_order);
+        particle_series->write_frame(frame,
+                                     time,
+                                     ParticleFrame<dim>::physical_units());
+      }
     {
       const parameters::StressDiagnostics &sd        = prm.stress_diagnostics;
       const StressHistogram                histogram = stress_histogram();
       std::ostringstream                   name, description;
       name << prm.output.directory << "/stress_histogram." << std::setw(4)
-           << std::setfill('0') << n_frames << ".txt";
+           << std::setfill('0') << n_frames << ".csv";
       description << "t = " << time << " s";
       histogram.write(name.str(), description.str(), communicator);
       if (time >= sd.accumulation_start && time <= sd.accumulation_end)
@@ -255,7 +325,7 @@ namespace gmpm
           window << "accumulated over the output frames with "
                  << sd.accumulation_start << " s <= t <= " << time << " s";
           accumulated_histogram->write(prm.output.directory +
-                                         "/stress_histogram_accumulated.txt",
+                                         "/stress_histogram_accumulated.csv",
                                        window.str(),
                                        communicator);
         }
@@ -379,6 +449,7 @@ namespace gmpm
     }
     time = 0;
     check_predicted_steps();
+    report_time_scales();
     n_frames = 0;
     open_output(std::nullopt);
 
@@ -434,7 +505,7 @@ namespace gmpm
       resumed_step);
     if (prm.output.write_grain_statistics)
       grain_statistics =
-        std::make_unique<GrainStatistics<dim>>(dir + "/grain_statistics",
+        std::make_unique<GrainStatistics<dim>>(dir + "/grain_statistics.csv",
                                                prm.output.statistics_precision,
                                                communicator,
                                                resumed_step);
@@ -614,6 +685,11 @@ namespace gmpm
             << ", preconditioner builds " << summary.preconditioner_builds
             << ", dt halvings " << summary.halvings << std::endl;
     timer.print_summary();
+    // Last, so that a run's final lines say what its energy error is.
+    pcout << EnergyLedger::describe_energy_change(ledger.totals(communicator),
+                                                  initial_energy,
+                                                  summary.final_energy,
+                                                  energy_scale);
     return summary;
   }
 

@@ -53,6 +53,9 @@ namespace gmpm
         c.grain       = static_cast<unsigned int>(c.properties[PP::grain]);
         c.cell        = particle->get_surrounding_cell()->active_cell_index();
         c.xi          = particle->get_reference_location();
+        c.on_face     = false;
+        for (unsigned int d = 0; d < dim; ++d)
+          c.on_face = c.on_face || c.xi[d] == 0. || c.xi[d] == 1.;
         Q1Shape<dim>::evaluate(c.xi, c.shape_value, c.shape_grad);
         // Eq. (20) on a Cartesian cell: grad = (d xi / dx) d s / d xi.
         for (unsigned int k = 0; k < n_nodes; ++k)
@@ -182,15 +185,21 @@ namespace gmpm
   double
   ParticleGridTransfer<dim>::max_strain_rate(const Grains &grains) const
   {
-    std::vector<const double *> velocity(grains.size());
+    std::vector<const double *> velocity(grains.size()), mass(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
-      velocity[g] = grains[g]->velocity().begin();
+      {
+        velocity[g] = grains[g]->velocity().begin();
+        mass[g]     = grains[g]->mass().begin();
+      }
 
-    double max_rate_square = 0;
+    double         max_rate_square = 0;
+    Tensor<1, dim> adjusted[n_nodes];
     for (const PointCache &c : cache)
       {
         const SymmetricTensor<2, dim> rate =
-          strain_rate(c, velocity[c.grain]); // Eq. (19)
+          strain_rate(c,
+                      point_gradients(c, mass[c.grain], adjusted),
+                      velocity[c.grain]); // Eq. (19)
         // Eq. (120): (1/4)(grad v + grad v^T) : (grad v + grad v^T).
         max_rate_square = std::max(max_rate_square, rate * rate);
       }
@@ -225,6 +234,7 @@ namespace gmpm
     const bool commit = update == PointUpdate::commit;
     using PP          = PointProperties<dim>;
     std::vector<const double *>             velocity(grains.size());
+    std::vector<const double *>             mass(grains.size());
     std::vector<double *>                   force(grains.size());
     std::vector<std::array<double *, dim>>  stress(grains.size());
     std::vector<const MaterialModel<dim> *> material(grains.size());
@@ -236,6 +246,7 @@ namespace gmpm
         n_state[g]         = material[g]->n_state_variables();
         max_state          = std::max(max_state, n_state[g]);
         velocity[g]        = grains[g]->new_velocity().begin();
+        mass[g]            = grains[g]->mass().begin();
         grains[g]->force() = 0;
         force[g]           = grains[g]->force().begin();
         if (grains[g]->has_stress())
@@ -253,11 +264,14 @@ namespace gmpm
     // the step commits.
     std::vector<double> new_state(max_state);
     std::string         failure;
+    Tensor<1, dim>      adjusted[n_nodes];
     for (PointCache &c : cache)
       {
-        double                       *q = c.properties;
+        double               *q = c.properties;
+        const Tensor<1, dim> *grad =
+          point_gradients(c, mass[c.grain], adjusted);
         const SymmetricTensor<2, dim> de =
-          dt * strain_rate(c, velocity[c.grain]); // Eqs. (38), (46)
+          dt * strain_rate(c, grad, velocity[c.grain]); // Eqs. (38), (46)
         const double V0       = q[PP::volume];
         const double V1       = V0 * (1. + trace(de)); // (39)
         work.min_volume_ratio = std::min(work.min_volume_ratio, 1. + trace(de));
@@ -314,7 +328,7 @@ namespace gmpm
         double *f = force[c.grain];
         for (unsigned int k = 0; k < n_nodes; ++k)
           {
-            const Tensor<1, dim> f_k = -V * (sigma * c.shape_grad[k]);
+            const Tensor<1, dim> f_k = -V * (sigma * grad[k]);
             for (unsigned int d = 0; d < dim; ++d)
               f[c.dofs[k * dim + d]] += f_k[d];
           }

@@ -5,6 +5,7 @@
 #include <gmpm/integrators/time_integrator.h>
 
 #include <mpi.h>
+#include <string>
 
 namespace gmpm
 {
@@ -55,6 +56,10 @@ namespace gmpm
       double
       dissipated() const;
 
+      /** The work terms together: normal, bond, gravity and driver work. */
+      double
+      work() const;
+
       /** Every term above. */
       static constexpr double Totals::*terms[] = {
         &Totals::normal_work,
@@ -79,6 +84,19 @@ namespace gmpm
 
     Totals
     totals(const MPI_Comm communicator) const;
+
+    /**
+     * The end-of-run account of the energy change: E - E^0 in units of
+     * @p energy_scale (E_s), and each ledger term's share of it (work
+     * added, dissipation subtracted), largest first, terms below 1e-6 E_s
+     * left out, and the part no term accounts for (the energy_balance
+     * statistic). One line per term.
+     */
+    static std::string
+    describe_energy_change(const Totals &totals,
+                           const double  initial_energy,
+                           const double  final_energy,
+                           const double  energy_scale);
 
     /** This rank's sums (checkpoints). */
     template <class Archive>

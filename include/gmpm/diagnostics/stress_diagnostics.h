@@ -25,6 +25,8 @@ namespace gmpm
     double von_mises;
     /** Equivalent plastic strain eps_p (-). */
     double plastic_strain;
+    /** The stress with sigma_zz of plane strain in 2D (Pa). */
+    SymmetricTensor<2, 3> full;
   };
 
   /** The stress measures of the point with @p properties. */
@@ -82,10 +84,12 @@ namespace gmpm
     n_frames() const;
 
     /**
-     * Write the table "lower upper area_fraction" (Pa, Pa, -), one line
-     * per bin and one for the overflow, after a commented header with
-     * @p description, the mean, maximum and fraction above threshold.
-     * Rank 0 writes (to a temporary file renamed when complete).
+     * Write the CSV table "lower_Pa,upper_Pa,area_fraction", one row per
+     * bin and one for the overflow (upper bound inf), and the side file
+     * side_file(filename, "_summary.txt") with @p description and
+     * "key = value" lines: frames, grain_area, mean_Pa, maximum_Pa,
+     * threshold_Pa, fraction_above_threshold. Rank 0 writes (the table to
+     * a temporary file renamed when complete).
      */
     void
     write(const std::string &filename,

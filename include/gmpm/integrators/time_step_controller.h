@@ -50,6 +50,10 @@ namespace gmpm
     halved(const double                                  time,
            const std::vector<StepReport::FailedAttempt> &failed) const;
 
+    /** The CFL step alpha dx / s of Eq. (122) (s). */
+    double
+    cfl_step() const;
+
     /** After a step: one that was halved grows back from its dt. */
     void
     step_taken(const StepReport &report);

@@ -8,6 +8,7 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
+#include <map>
 #include <mpi.h>
 #include <string>
 #include <utility>
@@ -37,10 +38,16 @@ namespace gmpm
                 const parameters::OutputFormat format,
                 const MPI_Comm                 communicator);
 
-    /** Write @p data as the next frame at simulated time @p time. */
+    /**
+     * Write @p data as the next frame at simulated time @p time (s). A VTU
+     * frame carries the time and the frame number (TIME and CYCLE
+     * field data) and the unit of each field named in @p physical_units.
+     */
     template <int dim, int spacedim>
     void
-    write_frame(const DataOutInterface<dim, spacedim> &data, const double time);
+    write_frame(DataOutInterface<dim, spacedim>          &data,
+                const double                              time,
+                const std::map<std::string, std::string> &physical_units);
 
     /** The frames listed so far (checkpoints: a resumed run continues the
      *  record). */

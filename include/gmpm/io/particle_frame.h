@@ -6,6 +6,7 @@
 
 #include <deal.II/base/data_out_base.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -17,9 +18,12 @@ namespace gmpm
 
   /**
    * The locally owned material points as VTU vertices with the fields
-   * grain, velocity, stress components, the in-plane principal stresses
-   * sigma_1 >= sigma_2, their difference, the von Mises stress, the
-   * equivalent plastic strain, the fringe value (126), volume and mass.
+   * grain, material (its index in Materials, from 0), velocity, stress
+   * components, the stress as one 3 x 3 tensor field (with sigma_zz of
+   * plane strain in 2D, for tensor glyphs and eigenvector filters), the
+   * in-plane principal stresses sigma_1 >= sigma_2, their difference, the
+   * von Mises stress, the equivalent plastic strain, the fringe value
+   * (126), volume and mass.
    */
   template <int dim>
   class ParticleFrame : public DataOutInterface<0, dim>
@@ -43,6 +47,10 @@ namespace gmpm
     /** The names of the data rows, in order. */
     std::vector<std::string>
     get_dataset_names() const override;
+
+    /** The unit of each field (VTU output). */
+    static std::map<std::string, std::string>
+    physical_units();
 
   private:
     std::vector<

@@ -12,9 +12,18 @@
 namespace gmpm
 {
   /**
-   * A statistics table: a header of '#' lines documenting each column
-   * (number, name, meaning and unit of a Statistics entry) and a last one
-   * listing the names, then one whitespace separated row per record. Written by
+   * The name of a side file of the table @p filename (its column
+   * documentation, a summary): @p filename without ".csv", then @p ending.
+   */
+  std::string
+  side_file(const std::string &filename, const std::string &ending);
+
+
+  /**
+   * A statistics table as CSV: one header row of column names, then one
+   * comma separated row per record, so that pandas.read_csv and ParaView's
+   * CSV reader read it as it is. The meaning and unit of each column go to
+   * the side file side_file(filename, "_columns.txt"). Written by
    * rank 0 and flushed row by row, so an interrupted run keeps every row it
    * computed; a failed write (a full disk) stops the run on every rank
    * with a message naming the file.

@@ -125,6 +125,17 @@ namespace gmpm
      *  'Maximum predicted steps', before anything is written. */
     void
     check_predicted_steps() const;
+
+    /**
+     * Print the scene's time scales: the explicit step (122), the wave
+     * crossing time of the largest grain that is not driven, the loading
+     * time (a grain size at the fastest driver speed, or the free-fall
+     * time over a grain size under gravity; at most the end time) and, for
+     * an explicit run loaded 100 or more times slower than a wave crosses
+     * a grain, that the implicit integrator is likely cheaper.
+     */
+    void
+    report_time_scales() const;
     /** Stop an implicit run whose energy exceeds the bound (89)-(90) by
      *  more than 'Energy bound tolerance' (after a statistics row). */
     void

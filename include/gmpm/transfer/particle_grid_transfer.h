@@ -163,11 +163,32 @@ namespace gmpm
       Point<dim>     xi;
       double         shape_value[n_nodes];
       Tensor<1, dim> shape_grad[n_nodes];
+      /** The point lies on a face of its cell (a coordinate of xi is 0 or
+       *  1), where some shape values are zero. */
+      bool on_face;
     };
 
-    /** Symmetric gradient of the grain velocity @p v at a point, (19). */
+    /**
+     * The shape gradients of point @p c for its strain rate and internal
+     * force, given the grain's nodal mass @p mass: those of its cell,
+     * except on a face, where a node with zero shape value may have no
+     * mass at all (a grain whose points lie on faces): its velocity is
+     * undefined (zero), and it hands its gradient to the nodes with mass
+     * in proportion to their shape values. The gradients still sum to
+     * zero, so a rigid motion has no strain rate and the forces of a point
+     * sum to zero (momentum is kept).
+     */
+    const Tensor<1, dim> *
+    point_gradients(const PointCache &c,
+                    const double     *mass,
+                    Tensor<1, dim> (&adjusted)[n_nodes]) const;
+
+    /** Symmetric gradient (19) of the grain velocity @p v at a point with
+     *  the shape gradients @p grad. */
     SymmetricTensor<2, dim>
-    strain_rate(const PointCache &c, const double *v) const;
+    strain_rate(const PointCache     &c,
+                const Tensor<1, dim> *grad,
+                const double         *v) const;
 
     const BackgroundGrid<dim>                              &grid;
     const GridNodes<dim>                                   &grid_nodes;
@@ -181,14 +202,39 @@ namespace gmpm
 
 
   template <int dim>
+  inline const Tensor<1, dim> *
+  ParticleGridTransfer<dim>::point_gradients(
+    const PointCache &c,
+    const double     *mass,
+    Tensor<1, dim> (&adjusted)[n_nodes]) const
+  {
+    if (!c.on_face)
+      return c.shape_grad;
+    Tensor<1, dim> orphaned;
+    for (unsigned int k = 0; k < n_nodes; ++k)
+      if (c.shape_value[k] == 0 && mass[c.dofs[k * dim]] == 0)
+        {
+          orphaned += c.shape_grad[k];
+          adjusted[k] = 0;
+        }
+      else
+        adjusted[k] = c.shape_grad[k];
+    for (unsigned int k = 0; k < n_nodes; ++k)
+      adjusted[k] += c.shape_value[k] * orphaned;
+    return adjusted;
+  }
+
+
+  template <int dim>
   inline SymmetricTensor<2, dim>
-  ParticleGridTransfer<dim>::strain_rate(const PointCache &c,
-                                         const double     *v) const
+  ParticleGridTransfer<dim>::strain_rate(const PointCache     &c,
+                                         const Tensor<1, dim> *grad,
+                                         const double         *v) const
   {
     Tensor<2, dim> grad_v;
     for (unsigned int k = 0; k < n_nodes; ++k)
       for (unsigned int d = 0; d < dim; ++d)
-        grad_v[d] += v[c.dofs[k * dim + d]] * c.shape_grad[k];
+        grad_v[d] += v[c.dofs[k * dim + d]] * grad[k];
     return symmetrize(grad_v);
   }
 } // namespace gmpm
