@@ -26,6 +26,12 @@ quantity of interest (QoI):
   energy            max_t |E - E0| / E_s (the relative_energy_change
                     column): an error in itself, no reference needed
   energy_final      |E - E0| / E_s at the end
+  energy_numerical  max_t |E - E0 - W + D| / E_s, W the work of the walls,
+                    contact corrections, bonds, gravity and drivers, D the
+                    friction, plastic and damping dissipation: the energy
+                    the scheme itself gains or loses (theta, lumped-mass and
+                    leapfrog terms and the unaccounted rest), for scenes
+                    with loading or physical dissipation
   momentum          max_t |p(t) - p(0)| / max_t |p(t)|: momentum drift of
                     a scene without external forces
   history:COLUMN    max_t |c(t) - c_ref(t)| / max_t |c_ref| of a statistics
@@ -212,6 +218,14 @@ def qoi_error(qoi, directory, reference, analytic):
         return np.abs(column(directory, "relative_energy_change")[1]).max()
     if qoi == "energy_final":
         return abs(column(directory, "relative_energy_change")[1][-1])
+    if qoi == "energy_numerical":
+        s = read_csv(os.path.join(directory, "statistics.csv"))
+        E = s["total_energy"]
+        W = s["normal_contact_work"] + s["bond_work"] + s["gravity_work"] + \
+            s["driven_grain_work"]
+        D = s["friction_dissipation"] + s["plastic_dissipation"] + s["damping_dissipation"]
+        scale = E[0] if E[0] > 0 else np.abs(E).max()
+        return np.abs(E - E[0] - W + D).max() / scale if scale > 0 else 0.
     if qoi == "momentum":
         table = read_csv(os.path.join(directory, "statistics.csv"))
         p = np.array([table[c] for c in ("momentum_x", "momentum_y", "momentum_z")

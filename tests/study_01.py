@@ -16,6 +16,10 @@ a case with g = -11 m/s^2 and a reference at CFL 0.1 and must report:
   are written with 16 digits; measured 1e-15);
 - for the case g = -11: p_y(T) = -4.4, so both the final and the history
   error are 0.4 / 4 = 0.1 (to 1e-13);
+- energy_numerical: the explicit scheme loses M g^2 T dt / 2 against the
+  work of gravity (the points move with v^1; tests/explicit_ledger_01), so
+  with E0 = M |v|^2 / 2 = 80 J/m the error is g^2 T dt / |v|^2 = 0.25 dt
+  (1/s): dt = T / steps within the end-time clip, to 3 %;
 - the wall time, peak memory (> 10 MB: gmpm with deal.II loaded) and
   mean dt = T / steps of each run;
 - the front and convergence PNGs.
@@ -89,7 +93,7 @@ def main():
              "--case", "g=11: Time integration/Gravity=0, -11",
              "--reference", "Time integration/CFL number=0.1",
              "--qoi", "final:momentum_y", "--qoi", "final:momentum_x",
-             "--qoi", "history:momentum_y",
+             "--qoi", "history:momentum_y", "--qoi", "energy_numerical",
              "--analytic", "final:momentum_y=-4", "--analytic", "final:momentum_x=80",
              "--jobs", "2", "--output", out], capture_output=True, text=True)
         print(result.stdout)
@@ -116,6 +120,11 @@ def main():
                           ("final:momentum_y", "final:momentum_x", "history:momentum_y")]
                 print("%s: errors %s" % (r["label"], " ".join("%.1e" % e for e in errors)))
                 check("%s: momentum errors below 1e-14" % r["label"], max(errors) < 1e-14)
+                numerical, expected = float(r["energy_numerical"]), 0.25 * float(r["mean_dt"])
+                print("%s: energy_numerical %.4e, g^2 T dt / |v|^2 = %.4e"
+                      % (r["label"], numerical, expected))
+                check("%s: energy_numerical = g^2 T dt / |v|^2 to 3 %%" % r["label"],
+                      abs(numerical / expected - 1) < 0.03)
                 check("%s: mean dt = T / steps" % r["label"],
                       abs(float(r["mean_dt"]) * int(r["steps"]) - 0.01) < 1e-13)
                 check("%s: wall time and memory measured" % r["label"],
