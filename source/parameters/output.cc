@@ -59,7 +59,8 @@ namespace gmpm
           "Write grain statistics",
           "false",
           Patterns::Bool(),
-          "Also write grain_statistics.csv (and grain_statistics_columns.txt) in the output directory: at every "
+          "Also write grain_statistics.csv (columns documented in "
+          "grain_statistics_columns.txt) in the output directory: at every "
           "statistics row, one row per grain with, from the material points, "
           "its mass (kg; kg/m in 2D), centre of mass (m), centre-of-mass "
           "velocity (m/s), angular momentum about the centre of mass "

@@ -385,9 +385,7 @@ namespace gmpm
     const double tolerance = prm.implicit_solver.energy_bound_tolerance;
     if (tolerance == 0 || energy_scale == 0)
       return;
-    const double work = statistics["normal_contact_work"] +
-                        statistics["bond_work"] + statistics["gravity_work"] +
-                        statistics["driven_grain_work"];
+    const double work = ledger.totals(communicator).work();
     const double excess =
       (energy.total() - work - initial_energy) / energy_scale;
     if (excess <= tolerance)

@@ -176,7 +176,9 @@ namespace gmpm
      * undefined (zero), and it hands its gradient to the nodes with mass
      * in proportion to their shape values. The gradients still sum to
      * zero, so a rigid motion has no strain rate and the forces of a point
-     * sum to zero (momentum is kept).
+     * sum to zero (momentum is kept). A periodic image node (its mass
+     * folded onto the lower node) with zero shape value counts as massless
+     * too: the gradient is then one-sided, still consistent.
      */
     const Tensor<1, dim> *
     point_gradients(const PointCache &c,
