@@ -26,6 +26,8 @@ import time
 
 import numpy as np
 
+from gmpm_runs import table
+
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GMPM = os.path.join(os.environ.get("GMPM_BUILD_DIR", os.path.join(TOP, "build")), "gmpm")
 OUT = os.path.join(TOP, "output", "contact_energy")
@@ -75,13 +77,6 @@ subsection Output
   set Progress interval = 0
 end
 """
-
-
-def table(path):
-    with open(path) as f:
-        names = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {name: data[:, i] for i, name in enumerate(names)}
 
 
 def run(n, integrator, weighting, detection):

@@ -24,15 +24,7 @@ import sys
 
 import numpy as np
 
-
-def read_csv(path):
-    with open(path) as f:
-        names = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    if data.shape[0] == 0 or data.shape[1] != len(names):
-        sys.exit("plot_run.py: %s has no rows, or %d columns for %d names"
-                 % (path, data.shape[1], len(names)))
-    return {name: data[:, k] for k, name in enumerate(names)}
+from study import read_csv
 
 
 LEDGER = [("normal_contact_work", "+", "normal contact/wall work (79)"),
@@ -57,7 +49,10 @@ def main():
     path = os.path.join(args.run, args.statistics)
     if not os.path.isfile(path):
         sys.exit("plot_run.py: no statistics table %s" % path)
-    s = read_csv(path)
+    try:
+        s = read_csv(path)
+    except ValueError as e:
+        sys.exit("plot_run.py: %s" % e)
     out = args.out or os.path.join(args.run, "plots")
     os.makedirs(out, exist_ok=True)
 
