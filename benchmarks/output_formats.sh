@@ -4,7 +4,8 @@
 # an elastic box filling 500 x 500 cells with 2 x 2 points per cell, one
 # step, frames at t = 0 and at the end, a checkpoint at the end. Reports
 # the 'output' and 'checkpoint' sections of the timing summary (two frames
-# each; the stress histograms are included but small) and the file sizes.
+# each; the stress histograms are switched on and included, but small) and
+# the file sizes.
 #
 #   bash benchmarks/output_formats.sh [ranks]     (default 1)
 set -e
@@ -41,6 +42,7 @@ subsection Output
   set Format          = $format
   set Output interval = 1e-6
   set Write grid      = false
+  set Write stress diagnostics = true
   set Progress interval = 0
 end
 subsection Checkpoint

@@ -37,16 +37,22 @@ quantity of interest (QoI):
   history:COLUMN    max_t |c(t) - c_ref(t)| / max_t |c_ref| of a statistics
                     column, c_ref interpolated linearly in time
   final:COLUMN      |c_end - c_ref,end| / |c_ref,end|
+  mean:COLUMN       |<c> - <c_ref>| / |<c_ref>| of the time average
+                    <c> = int c dt / T (trapezoidal over the rows): for
+                    waves and contact impulses, where the history's phase
+                    dominates history:COLUMN (e.g. the mean piston force)
   COLUMN may name a grain statistics column as grain:N:NAME (grain N from
   1, as in Grains/Grain N; Output/Write grain statistics is switched on).
   histogram_mean    relative error of the mean of the accumulated stress
                     difference histogram (stress_histogram_accumulated)
   histogram_l1      L1 distance sum |f - f_ref| of its area fractions
+                    (both switch Output/Write stress diagnostics on)
 
 The reference is the run --reference describes (the --set settings and
 these), or else the run with the most particle-steps (the finest run); a
-final value or a histogram mean can be given instead (--analytic
-final:COLUMN=VALUE, --analytic histogram_mean=VALUE). Errors are relative.
+final value, a time average or a histogram mean can be given instead
+(--analytic final:COLUMN=VALUE, mean:COLUMN=VALUE, histogram_mean=VALUE).
+Errors are relative.
 
 Written to DIR: study.csv (one row per run), for each QoI
 front_QOI.png (error against loop wall time, the Pareto front marked) and
@@ -208,6 +214,13 @@ def histogram(directory):
     return table["area_fraction"], summary["mean_Pa"]
 
 
+def time_average(t, c):
+    """int c dt / (t_end - t_0), trapezoidal over the rows."""
+    if len(t) < 2 or t[-1] <= t[0]:
+        raise ValueError("a time average needs rows at two times")
+    return float(np.sum(0.5 * (c[1:] + c[:-1]) * np.diff(t)) / (t[-1] - t[0]))
+
+
 def relative(a, b):
     return abs(a - b) / abs(b) if b != 0 else abs(a - b)
 
@@ -242,6 +255,10 @@ def qoi_error(qoi, directory, reference, analytic):
         value = column(directory, qoi[6:])[1][-1]
         target = analytic[qoi] if qoi in analytic else column(reference, qoi[6:])[1][-1]
         return relative(value, target)
+    if qoi.startswith("mean:"):
+        value = time_average(*column(directory, qoi[5:]))
+        target = analytic[qoi] if qoi in analytic else time_average(*column(reference, qoi[5:]))
+        return relative(value, target)
     if qoi == "histogram_mean":
         mean = histogram(directory)[1]
         return relative(mean, analytic[qoi] if qoi in analytic else histogram(reference)[1])
@@ -255,7 +272,8 @@ def qoi_error(qoi, directory, reference, analytic):
 
 def needs_reference(qoi, analytic):
     return (qoi.startswith("history:") or qoi == "histogram_l1" or
-            ((qoi.startswith("final:") or qoi == "histogram_mean") and qoi not in analytic))
+            ((qoi.startswith(("final:", "mean:")) or qoi == "histogram_mean") and
+             qoi not in analytic))
 
 
 def pareto(points):
@@ -299,7 +317,8 @@ def plot(output, qoi, runs, ladders, dim):
     ax.loglog([cost[i][0] for i in front], [cost[i][1] for i in front], "o-", color="C3",
               label="Pareto front")
     ax.set_xlabel("wall time of the time loop [s]")
-    ax.set_ylabel("error of %s (below %g drawn at %g)" % (qoi, FLOOR, FLOOR))
+    ax.set_title("error of %s" % qoi, fontsize=10)
+    ax.set_ylabel("error (below %g drawn at %g)" % (FLOOR, FLOOR))
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -410,6 +429,8 @@ def main():
     extra_output = ""
     if any("grain:" in q for q in qois):
         extra_output += "  set Write grain statistics = true\n"
+    if any(q.startswith("histogram_") for q in qois):
+        extra_output += "  set Write stress diagnostics = true\n"
     gmpm = os.path.abspath(args.gmpm) if args.gmpm else None
     if gmpm is not None and not os.access(gmpm, os.X_OK):
         sys.exit("study.py: --gmpm %s is not an executable" % args.gmpm)

@@ -88,7 +88,7 @@ subsection Output
  * @p name, output to @p directory, with the extra entries
  * @p time_integration and @p material in those subsections (entries of
  * @p material replace the scene's) and the extra subsections
- * @p subsections.
+ * @p subsections; the stress diagnostics are written.
  */
 inline void
 write_rebounding_grain(const std::string &name,
@@ -136,6 +136,7 @@ subsection Output
   set Directory = )" +
                directory + R"(
   set Progress interval = 0
+  set Write stress diagnostics = true
 end
 )");
 }

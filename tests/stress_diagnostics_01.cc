@@ -1,7 +1,7 @@
 // Stress diagnostics of material points (Sections 8.4-8.5):
 // - for sigma = [[a, t], [t, b]] with sigma_zz tracked by the plastic model,
 //   the in-plane principal stresses are (a + b)/2 +- sqrt(((a - b)/2)^2 +
-//   t^2), the von Mises stress is sqrt(3/2) |dev sigma| of the 3D stress;
+//   t^2) (in 3D those of the x-y plane), the von Mises stress is sqrt(3/2) |dev sigma| of the 3D stress;
 //   the elastic model's sigma_zz is lambda tr(e);
 // - the fringe value (126) is cos(2 pi f_no d / d_max): 1 at d = 0 and at
 //   d = d_max / f_no, -1 at half that;
@@ -50,6 +50,15 @@ main(int argc, char **argv)
           << check(std::abs(p.sigma_1 - (100e6 + radius)) < 1e-6 &&
                    std::abs(p.sigma_2 - (100e6 - radius)) < 1e-6 &&
                    std::abs(p.difference - 2 * radius) < 1e-6)
+          << std::endl;
+  // In 3D the difference is that of the x-y plane, whatever sigma_zz,
+  // sigma_xz and sigma_yz are.
+  SymmetricTensor<2, 3> stress_3d = full;
+  stress_3d[0][2]                 = 70e6;
+  stress_3d[1][2]                 = -40e6;
+  deallog << "in-plane difference in 3D = 2 r: "
+          << check(std::abs(gmpm::in_plane_stress_difference(stress_3d) -
+                            2 * radius) < 1e-6)
           << std::endl;
   deallog << "von Mises sqrt(3/2)|dev sigma| with sigma_zz: "
           << check(std::abs(p.von_mises -

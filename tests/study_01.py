@@ -14,8 +14,10 @@ a case with g = -11 m/s^2 and a reference at CFL 0.1 and must report:
 - history:momentum_y against the reference run: below 1e-14 (p_y is
   linear in t, so the interpolated reference is exact; the statistics
   are written with 16 digits; measured 1e-15);
-- for the case g = -11: p_y(T) = -4.4, so both the final and the history
-  error are 0.4 / 4 = 0.1 (to 1e-13);
+- mean:momentum_y against the analytic time average M g T / 2 = -2: below
+  1e-14 (the trapezoidal rule is exact for the linear p_y);
+- for the case g = -11: p_y(T) = -4.4, so the final, history and mean
+  errors are 0.4 / 4 = 0.1 (to 1e-13);
 - energy_numerical: the explicit scheme loses M g^2 T dt / 2 against the
   work of gravity (the points move with v^1; tests/explicit_ledger_01), so
   with E0 = M |v|^2 / 2 = 80 J/m the error is g^2 T dt / |v|^2 = 0.25 dt
@@ -94,7 +96,9 @@ def main():
              "--reference", "Time integration/CFL number=0.1",
              "--qoi", "final:momentum_y", "--qoi", "final:momentum_x",
              "--qoi", "history:momentum_y", "--qoi", "energy_numerical",
+             "--qoi", "mean:momentum_y",
              "--analytic", "final:momentum_y=-4", "--analytic", "final:momentum_x=80",
+             "--analytic", "mean:momentum_y=-2",
              "--jobs", "2", "--output", out], capture_output=True, text=True)
         print(result.stdout)
         if result.returncode != 0:
@@ -108,8 +112,9 @@ def main():
               sorted(runs) == ["CFL number=0.25", "CFL number=0.5", "g=11", "reference"])
         if len(rows) == 4 and "g=11" in runs:
             g11 = runs["g=11"]
-            errors = (float(g11["final:momentum_y"]), float(g11["history:momentum_y"]))
-            print("g=11: final and history errors of p_y %.15f %.15f" % errors)
+            errors = (float(g11["final:momentum_y"]), float(g11["history:momentum_y"]),
+                      float(g11["mean:momentum_y"]))
+            print("g=11: final, history and mean errors of p_y %.15f %.15f %.15f" % errors)
             check("g=11: errors 0.1", max(abs(e - 0.1) for e in errors) < 1e-13)
             fine, coarse = runs["CFL number=0.25"], runs["CFL number=0.5"]
             steps = (int(fine["steps"]), int(coarse["steps"]))
@@ -117,7 +122,8 @@ def main():
             check("steps in the ratio 2 within one", abs(steps[0] - 2 * steps[1]) <= 2)
             for r in (fine, coarse):
                 errors = [float(r[q]) for q in
-                          ("final:momentum_y", "final:momentum_x", "history:momentum_y")]
+                          ("final:momentum_y", "final:momentum_x", "history:momentum_y",
+                           "mean:momentum_y")]
                 print("%s: errors %s" % (r["label"], " ".join("%.1e" % e for e in errors)))
                 check("%s: momentum errors below 1e-14" % r["label"], max(errors) < 1e-14)
                 numerical, expected = float(r["energy_numerical"]), 0.25 * float(r["mean_dt"])

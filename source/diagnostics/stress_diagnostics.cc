@@ -10,6 +10,15 @@
 namespace gmpm
 {
   template <int dim>
+  double
+  in_plane_stress_difference(const SymmetricTensor<2, dim> &stress)
+  {
+    const double half = 0.5 * (stress[0][0] - stress[1][1]);
+    return 2 * std::sqrt(half * half + stress[0][1] * stress[0][1]);
+  }
+
+
+  template <int dim>
   PointStress
   point_stress(const ArrayView<const double> &properties,
                const MaterialModel<dim>      &model)
@@ -25,11 +34,9 @@ namespace gmpm
     PointStress result;
     // In-plane principal stresses: centre +- radius of Mohr's circle.
     const double centre   = 0.5 * (full[0][0] + full[1][1]);
-    const double half     = 0.5 * (full[0][0] - full[1][1]);
-    const double radius   = std::sqrt(half * half + full[0][1] * full[0][1]);
-    result.sigma_1        = centre + radius;
-    result.sigma_2        = centre - radius;
-    result.difference     = 2 * radius;
+    result.difference     = in_plane_stress_difference(stress);
+    result.sigma_1        = centre + 0.5 * result.difference;
+    result.sigma_2        = centre - 0.5 * result.difference;
     result.von_mises      = std::sqrt(1.5) * deviator(full).norm();
     result.plastic_strain = model.equivalent_plastic_strain(state);
     result.full           = full;
@@ -192,47 +199,41 @@ namespace gmpm
 
   template <int dim>
   StressHistogram
-  measure_stress_histogram(
-    const MaterialPoints<dim>                              &points,
-    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
-    const std::vector<unsigned int>                        &grain_material,
-    const unsigned int                                      n_bins,
-    const double                                            maximum,
-    const double                                            threshold)
+  measure_stress_histogram(const MaterialPoints<dim> &points,
+                           const unsigned int         n_bins,
+                           const double               maximum,
+                           const double               threshold)
   {
     using PP = PointProperties<dim>;
     StressHistogram histogram(n_bins, maximum, threshold);
     for (const auto &particle : points.handler())
       {
         const ArrayView<const double> q = particle.get_properties();
-        const unsigned int grain = static_cast<unsigned int>(q[PP::grain]);
-        histogram.add(
-          point_stress(q, *materials[grain_material[grain]]).difference,
-          q[PP::volume]);
+        histogram.add(in_plane_stress_difference(
+                        PP::get_tensor(q.data(), PP::stress)),
+                      q[PP::volume]);
       }
     histogram.sum_over(points.communicator());
     return histogram;
   }
 
 
+  template double
+  in_plane_stress_difference<2>(const SymmetricTensor<2, 2> &);
+  template double
+  in_plane_stress_difference<3>(const SymmetricTensor<2, 3> &);
   template PointStress
   point_stress<2>(const ArrayView<const double> &, const MaterialModel<2> &);
   template PointStress
   point_stress<3>(const ArrayView<const double> &, const MaterialModel<3> &);
   template StressHistogram
-  measure_stress_histogram<2>(
-    const MaterialPoints<2> &,
-    const std::vector<std::unique_ptr<MaterialModel<2>>> &,
-    const std::vector<unsigned int> &,
-    const unsigned int,
-    const double,
-    const double);
+  measure_stress_histogram<2>(const MaterialPoints<2> &,
+                              const unsigned int,
+                              const double,
+                              const double);
   template StressHistogram
-  measure_stress_histogram<3>(
-    const MaterialPoints<3> &,
-    const std::vector<std::unique_ptr<MaterialModel<3>>> &,
-    const std::vector<unsigned int> &,
-    const unsigned int,
-    const double,
-    const double);
+  measure_stress_histogram<3>(const MaterialPoints<3> &,
+                              const unsigned int,
+                              const double,
+                              const double);
 } // namespace gmpm

@@ -12,10 +12,12 @@ namespace gmpm
   GrainField<dim>::GrainField(const BackgroundGrid<dim>       &grid,
                               const GridNodes<dim>            &grid_nodes,
                               const parameters::Boundary<dim> &boundary,
-                              const bool                       with_stress)
+                              const bool                       with_stress,
+                              const bool with_contact_fields)
     : grid(grid)
     , grid_nodes(grid_nodes)
     , boundary(boundary)
+    , with_contact_fields(with_contact_fields)
     , nodal_stress(with_stress ? dim : 0)
     , n_global_dofs(0)
     , rebuild_count(0)
@@ -103,9 +105,12 @@ namespace gmpm
     nodal_momentum.reinit(nodal_mass, true);
     nodal_force.reinit(nodal_mass, true);
     nodal_velocity.reinit(nodal_mass, true);
-    nodal_mass_gradient.reinit(nodal_mass, true);
-    nodal_point_volume.reinit(nodal_mass, true);
-    nodal_mass_offset.reinit(nodal_mass, true);
+    if (with_contact_fields)
+      {
+        nodal_mass_gradient.reinit(nodal_mass, true);
+        nodal_point_volume.reinit(nodal_mass, true);
+        nodal_mass_offset.reinit(nodal_mass, true);
+      }
     nodal_new_momentum.reinit(nodal_mass, true);
     nodal_new_velocity.reinit(nodal_mass, true);
     for (Vector &row : nodal_stress)
@@ -196,12 +201,15 @@ namespace gmpm
   void
   GrainField<dim>::zero()
   {
-    nodal_mass          = 0;
-    nodal_momentum      = 0;
-    nodal_force         = 0;
-    nodal_mass_gradient = 0;
-    nodal_point_volume  = 0;
-    nodal_mass_offset   = 0;
+    nodal_mass     = 0;
+    nodal_momentum = 0;
+    nodal_force    = 0;
+    if (with_contact_fields)
+      {
+        nodal_mass_gradient = 0;
+        nodal_point_volume  = 0;
+        nodal_mass_offset   = 0;
+      }
   }
 
 
@@ -249,6 +257,8 @@ namespace gmpm
   typename GrainField<dim>::Vector &
   GrainField<dim>::mass_gradient()
   {
+    Assert(with_contact_fields,
+           ExcMessage("constructed without contact fields"));
     return nodal_mass_gradient;
   }
 
@@ -257,6 +267,8 @@ namespace gmpm
   const typename GrainField<dim>::Vector &
   GrainField<dim>::mass_gradient() const
   {
+    Assert(with_contact_fields,
+           ExcMessage("constructed without contact fields"));
     return nodal_mass_gradient;
   }
 
@@ -265,6 +277,8 @@ namespace gmpm
   typename GrainField<dim>::Vector &
   GrainField<dim>::point_volume()
   {
+    Assert(with_contact_fields,
+           ExcMessage("constructed without contact fields"));
     return nodal_point_volume;
   }
 
@@ -273,6 +287,8 @@ namespace gmpm
   const typename GrainField<dim>::Vector &
   GrainField<dim>::point_volume() const
   {
+    Assert(with_contact_fields,
+           ExcMessage("constructed without contact fields"));
     return nodal_point_volume;
   }
 
@@ -281,6 +297,8 @@ namespace gmpm
   typename GrainField<dim>::Vector &
   GrainField<dim>::mass_offset()
   {
+    Assert(with_contact_fields,
+           ExcMessage("constructed without contact fields"));
     return nodal_mass_offset;
   }
 
@@ -289,6 +307,8 @@ namespace gmpm
   const typename GrainField<dim>::Vector &
   GrainField<dim>::mass_offset() const
   {
+    Assert(with_contact_fields,
+           ExcMessage("constructed without contact fields"));
     return nodal_mass_offset;
   }
 

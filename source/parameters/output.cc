@@ -56,6 +56,19 @@ namespace gmpm
                           "Write a statistics row every this many steps "
                           "(and always the first and last).");
         prm.declare_entry(
+          "Write stress diagnostics",
+          "false",
+          Patterns::Bool(),
+          "Also measure the stress diagnostics of Section 8.5 (settings in "
+          "subsection Stress diagnostics): the statistics columns "
+          "mean_stress_difference, max_stress_difference and "
+          "fraction_above_threshold, and at every VTU frame "
+          "stress_histogram.NNNN.csv and stress_histogram_accumulated.csv "
+          "with their _summary.txt side files (Fig. 15). They take a pass "
+          "over the points with every statistics row, about 6 % of an "
+          "elastic particle-step at Statistics interval = 1 "
+          "(benchmarks/feature_cost.py).");
+        prm.declare_entry(
           "Write grain statistics",
           "false",
           Patterns::Bool(),
@@ -107,10 +120,11 @@ namespace gmpm
                 "Output/Statistics file",
                 statistics_file,
                 "must be a plain file name.");
-        statistics_interval    = prm.get_integer("Statistics interval");
-        statistics_precision   = prm.get_integer("Statistics precision");
-        write_grain_statistics = prm.get_bool("Write grain statistics");
-        progress_interval      = prm.get_double("Progress interval");
+        statistics_interval      = prm.get_integer("Statistics interval");
+        statistics_precision     = prm.get_integer("Statistics precision");
+        write_grain_statistics   = prm.get_bool("Write grain statistics");
+        write_stress_diagnostics = prm.get_bool("Write stress diagnostics");
+        progress_interval        = prm.get_double("Progress interval");
       }
       prm.leave_subsection();
     }

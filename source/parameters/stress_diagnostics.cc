@@ -44,7 +44,8 @@ namespace gmpm
         prm.declare_entry("Stress threshold",
                           "3e7",
                           Patterns::Double(),
-                          "The statistics report the fraction of grain area "
+                          "The statistics (with Output/Write stress "
+                          "diagnostics) report the fraction of grain area "
                           "with sigma_1 - sigma_2 above this (Pa), >= 0 "
                           "(Fig. 15 discusses 30 MPa).");
       }

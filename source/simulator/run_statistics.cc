@@ -3,7 +3,7 @@
 namespace gmpm
 {
   Statistics
-  run_statistics(const unsigned int dim)
+  run_statistics(const unsigned int dim, const bool stress_diagnostics)
   {
     const std::string energy = "J; J/m";
     Statistics        s;
@@ -99,17 +99,20 @@ namespace gmpm
               energy,
               "energy dissipated by plastic flow so far, minus Eq. (83), "
               ">= 0");
-    s.declare("mean_stress_difference",
-              "Pa",
-              "volume-weighted mean of the in-plane principal stress "
-              "difference sigma_1 - sigma_2 over all points");
-    s.declare("max_stress_difference",
-              "Pa",
-              "largest sigma_1 - sigma_2 of any point");
-    s.declare("fraction_above_threshold",
-              "-",
-              "fraction of the grain area with sigma_1 - sigma_2 above "
-              "'Stress diagnostics/Stress threshold'");
+    if (stress_diagnostics)
+      {
+        s.declare("mean_stress_difference",
+                  "Pa",
+                  "volume-weighted mean of the in-plane principal stress "
+                  "difference sigma_1 - sigma_2 over all points");
+        s.declare("max_stress_difference",
+                  "Pa",
+                  "largest sigma_1 - sigma_2 of any point");
+        s.declare("fraction_above_threshold",
+                  "-",
+                  "fraction of the grain area with sigma_1 - sigma_2 above "
+                  "'Stress diagnostics/Stress threshold'");
+      }
     s.declare("damping_dissipation",
               energy,
               "energy removed by the artificial damping so far (Time "

@@ -73,7 +73,7 @@ namespace gmpm
                            parameters.implicit_solver,
                            min_cell_size(grid),
                            max_wave_speed(materials))
-    , statistics(run_statistics(dim))
+    , statistics(run_statistics(dim, prm.output.write_stress_diagnostics))
   {
     const std::string &dir = prm.output.directory;
     const bool         vtu = prm.output.output_interval > 0;
@@ -97,7 +97,11 @@ namespace gmpm
         step_context, prm.time.explicit_stress_velocity);
     for (unsigned int g = 0; g < prm.grains.grains.size(); ++g)
       grains.push_back(std::make_unique<GrainField<dim>>(
-        grid, grid_nodes, prm.boundary, prm.contact.bonding()));
+        grid,
+        grid_nodes,
+        prm.boundary,
+        prm.contact.bonding(),
+        contact_fields() != ParticleGridTransfer<dim>::ContactFields::none));
 
     points.seed(prm.grains, prm.materials, prm.grain_material);
 
@@ -281,10 +285,13 @@ namespace gmpm
     s.set("nonlinear_residual", report.solver.relative_residual);
     s.set("dt_halvings", report.failed_attempts.size());
     s.set("plastic_dissipation", ledger_totals.plastic_dissipation);
-    const StressHistogram stress = stress_histogram();
-    s.set("mean_stress_difference", stress.mean());
-    s.set("max_stress_difference", stress.maximum());
-    s.set("fraction_above_threshold", stress.fraction_above_threshold());
+    if (prm.output.write_stress_diagnostics)
+      {
+        const StressHistogram stress = stress_histogram();
+        s.set("mean_stress_difference", stress.mean());
+        s.set("max_stress_difference", stress.maximum());
+        s.set("fraction_above_threshold", stress.fraction_above_threshold());
+      }
     s.set("damping_dissipation", ledger_totals.damping_dissipation);
     s.set("gravity_work", ledger_totals.gravity_work);
     s.set("leapfrog_dissipation", ledger_totals.leapfrog_dissipation);
@@ -306,30 +313,31 @@ namespace gmpm
                                      time,
                                      ParticleFrame<dim>::physical_units());
       }
-    {
-      const parameters::StressDiagnostics &sd        = prm.stress_diagnostics;
-      const StressHistogram                histogram = stress_histogram();
-      std::ostringstream                   name, description;
-      name << prm.output.directory << "/stress_histogram." << std::setw(4)
-           << std::setfill('0') << n_frames << ".csv";
-      description << "t = " << time << " s";
-      histogram.write(name.str(), description.str(), communicator);
-      if (time >= sd.accumulation_start && time <= sd.accumulation_end)
-        {
-          if (accumulated_histogram)
-            accumulated_histogram->add(histogram);
-          else
-            accumulated_histogram =
-              std::make_unique<StressHistogram>(histogram);
-          std::ostringstream window;
-          window << "accumulated over the output frames with "
-                 << sd.accumulation_start << " s <= t <= " << time << " s";
-          accumulated_histogram->write(prm.output.directory +
-                                         "/stress_histogram_accumulated.csv",
-                                       window.str(),
-                                       communicator);
-        }
-    }
+    if (prm.output.write_stress_diagnostics)
+      {
+        const parameters::StressDiagnostics &sd        = prm.stress_diagnostics;
+        const StressHistogram                histogram = stress_histogram();
+        std::ostringstream                   name, description;
+        name << prm.output.directory << "/stress_histogram." << std::setw(4)
+             << std::setfill('0') << n_frames << ".csv";
+        description << "t = " << time << " s";
+        histogram.write(name.str(), description.str(), communicator);
+        if (time >= sd.accumulation_start && time <= sd.accumulation_end)
+          {
+            if (accumulated_histogram)
+              accumulated_histogram->add(histogram);
+            else
+              accumulated_histogram =
+                std::make_unique<StressHistogram>(histogram);
+            std::ostringstream window;
+            window << "accumulated over the output frames with "
+                   << sd.accumulation_start << " s <= t <= " << time << " s";
+            accumulated_histogram->write(prm.output.directory +
+                                           "/stress_histogram_accumulated.csv",
+                                         window.str(),
+                                         communicator);
+          }
+      }
     ++n_frames;
     if (grid_series)
       {
@@ -715,8 +723,6 @@ namespace gmpm
   {
     const parameters::StressDiagnostics &sd = prm.stress_diagnostics;
     return measure_stress_histogram(points,
-                                    materials,
-                                    prm.grain_material,
                                     sd.histogram_bins,
                                     sd.histogram_maximum,
                                     sd.threshold);

@@ -29,6 +29,15 @@ namespace gmpm
     SymmetricTensor<2, 3> full;
   };
 
+  /**
+   * sigma_1 - sigma_2 of the in-plane (x-y) stress, the diameter of its
+   * Mohr circle. The in-plane components of MaterialModel::full_stress are
+   * the stored stress, so no material model is needed.
+   */
+  template <int dim>
+  double
+  in_plane_stress_difference(const SymmetricTensor<2, dim> &stress);
+
   /** The stress measures of the point with @p properties. */
   template <int dim>
   PointStress
@@ -117,16 +126,17 @@ namespace gmpm
     unsigned int        frames;
   };
 
-  /** The histogram of the points now, summed over ranks. Collective. */
+  /**
+   * The histogram of the points now, summed over ranks: one pass over the
+   * points' stored stress, no material model (it is evaluated with every
+   * statistics row). Collective.
+   */
   template <int dim>
   StressHistogram
-  measure_stress_histogram(
-    const MaterialPoints<dim>                              &points,
-    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
-    const std::vector<unsigned int>                        &grain_material,
-    const unsigned int                                      n_bins,
-    const double                                            maximum,
-    const double                                            threshold);
+  measure_stress_histogram(const MaterialPoints<dim> &points,
+                           const unsigned int         n_bins,
+                           const double               maximum,
+                           const double               threshold);
 } // namespace gmpm
 
 #endif

@@ -56,11 +56,16 @@ namespace gmpm
       unsigned int side;
     };
 
-    /** @p with_stress allocates the nodal stress used by bonds. */
+    /**
+     * @p with_stress allocates the nodal stress used by bonds,
+     * @p with_contact_fields the mass gradient, point volume and mass
+     * offset used by contact and by gap walls.
+     */
     GrainField(const BackgroundGrid<dim>       &grid,
                const GridNodes<dim>            &grid_nodes,
                const parameters::Boundary<dim> &boundary,
-               const bool                       with_stress = false);
+               const bool                       with_stress         = false,
+               const bool                       with_contact_fields = true);
 
     /**
      * Whether the locally owned cell @p active_cell_index is in the
@@ -258,6 +263,8 @@ namespace gmpm
     Vector nodal_mass_offset;
     Vector nodal_new_momentum;
     Vector nodal_new_velocity;
+    /** The three vectors above are empty unless this is set. */
+    bool with_contact_fields;
     /** Empty unless constructed with_stress. */
     std::vector<Vector>     nodal_stress;
     types::global_dof_index n_global_dofs;

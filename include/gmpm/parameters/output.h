@@ -33,6 +33,8 @@ namespace gmpm
       unsigned int statistics_precision;
       /** Write the per-grain table grain_statistics with the statistics. */
       bool write_grain_statistics;
+      /** Measure and write the stress diagnostics (Section 8.5). */
+      bool write_stress_diagnostics;
       /** Wall-clock seconds between progress lines; 0: none. */
       double progress_interval;
 
