@@ -178,7 +178,9 @@ end
                                  prm.boundary.periodic_directions());
   gmpm::GridNodes<dim>      nodes(grid);
   const auto materials = gmpm::create_material_models<dim>(prm.materials);
-  gmpm::MaterialPoints<dim> points(grid, gmpm::n_state_variables(materials));
+  gmpm::MaterialPoints<dim> points(grid,
+                                   gmpm::n_state_variables(materials,
+                                                           prm.grain_material));
   points.seed(prm.grains, prm.materials, prm.grain_material);
   Grains grains;
   for (unsigned int g = 0; g < 2; ++g)

@@ -38,7 +38,7 @@ struct StepScene
     , grid(prm.geometry, MPI_COMM_WORLD, prm.boundary.periodic_directions())
     , grid_nodes(grid)
     , materials(gmpm::create_material_models<dim>(prm.materials))
-    , points(grid, gmpm::n_state_variables(materials))
+    , points(grid, gmpm::n_state_variables(materials, prm.grain_material))
     , transfer(grid,
                grid_nodes,
                points,
@@ -72,11 +72,11 @@ struct StepScene
     transfer.particles_to_grid(grains, fields);
   }
 
-  /** The largest wave speed of the materials (m/s). */
+  /** The largest wave speed of the grains' materials (m/s). */
   double
   max_wave_speed() const
   {
-    return gmpm::max_wave_speed(materials);
+    return gmpm::max_wave_speed(materials, prm.grain_material);
   }
 
   static gmpm::parameters::RunParameters<dim>

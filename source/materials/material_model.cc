@@ -77,11 +77,12 @@ namespace gmpm
   template <int dim>
   double
   max_wave_speed(
-    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
+    const std::vector<unsigned int>                        &grain_material)
   {
     double s = 0;
-    for (const auto &m : materials)
-      s = std::max(s, m->wave_speed());
+    for (const unsigned int m : grain_material)
+      s = std::max(s, materials[m]->wave_speed());
     return s;
   }
 
@@ -89,11 +90,12 @@ namespace gmpm
   template <int dim>
   unsigned int
   n_state_variables(
-    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials)
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
+    const std::vector<unsigned int>                        &grain_material)
   {
     unsigned int n = 0;
-    for (const auto &m : materials)
-      n = std::max(n, m->n_state_variables());
+    for (const unsigned int m : grain_material)
+      n = std::max(n, materials[m]->n_state_variables());
     return n;
   }
 
@@ -135,13 +137,17 @@ namespace gmpm
   template std::vector<std::unique_ptr<MaterialModel<3>>>
   create_material_models<3>(const parameters::Materials &);
   template double
-  max_wave_speed<2>(const std::vector<std::unique_ptr<MaterialModel<2>>> &);
+  max_wave_speed<2>(const std::vector<std::unique_ptr<MaterialModel<2>>> &,
+                    const std::vector<unsigned int> &);
   template double
-  max_wave_speed<3>(const std::vector<std::unique_ptr<MaterialModel<3>>> &);
+  max_wave_speed<3>(const std::vector<std::unique_ptr<MaterialModel<3>>> &,
+                    const std::vector<unsigned int> &);
   template unsigned int
-  n_state_variables<2>(const std::vector<std::unique_ptr<MaterialModel<2>>> &);
+  n_state_variables<2>(const std::vector<std::unique_ptr<MaterialModel<2>>> &,
+                       const std::vector<unsigned int> &);
   template unsigned int
-  n_state_variables<3>(const std::vector<std::unique_ptr<MaterialModel<3>>> &);
+  n_state_variables<3>(const std::vector<std::unique_ptr<MaterialModel<3>>> &,
+                       const std::vector<unsigned int> &);
   template SymmetricTensor<2, 3>
   embed_in_3d<2>(const SymmetricTensor<2, 2> &, const double);
   template SymmetricTensor<2, 3>

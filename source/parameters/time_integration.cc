@@ -63,7 +63,9 @@ namespace gmpm
         prm.declare_entry("CFL number",
                           "0.25",
                           Patterns::Double(),
-                          "alpha in Eq. (122) (-), 0 < alpha <= 1; also "
+                          "alpha in Eq. (122), dt = alpha dx / c with c "
+                          "the fastest wave speed (121) of the grains' "
+                          "materials (-), 0 < alpha <= 1; also "
                           "no point moves more than alpha cells in a step: "
                           "dt <= alpha dx / (max |v_p| + max |v_wall|).");
         prm.declare_entry("Maximum strain increment",

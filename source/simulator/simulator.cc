@@ -47,7 +47,7 @@ namespace gmpm
            parameters.boundary.periodic_directions())
     , grid_nodes(grid)
     , materials(create_material_models<dim>(parameters.materials))
-    , points(grid, n_state_variables(materials))
+    , points(grid, n_state_variables(materials, parameters.grain_material))
     , transfer(grid,
                grid_nodes,
                points,
@@ -72,7 +72,7 @@ namespace gmpm
     , time_step_controller(parameters.time,
                            parameters.implicit_solver,
                            min_cell_size(grid),
-                           max_wave_speed(materials))
+                           max_wave_speed(materials, parameters.grain_material))
     , statistics(run_statistics(dim, prm.output.write_stress_diagnostics))
   {
     const std::string &dir = prm.output.directory;
@@ -172,7 +172,8 @@ namespace gmpm
           for (unsigned int d = 0; d < dim; ++d)
             grain_size = std::max(grain_size, box.second[d] - box.first[d]);
         }
-    const double wave_crossing = grain_size / max_wave_speed(materials);
+    const double wave_crossing =
+      grain_size / max_wave_speed(materials, prm.grain_material);
 
     // The fastest wall or driven grain over the run, sampled at 101 times;
     // sampling stops at a non-finite velocity, which the run reports when

@@ -119,17 +119,27 @@ namespace gmpm
   std::vector<std::unique_ptr<MaterialModel<dim>>>
   create_material_models(const parameters::Materials &materials);
 
-  /** The fastest wave speed (121) of @p materials (m/s). */
+  /**
+   * The fastest wave speed (121) of the materials that grains are made of,
+   * @p grain_material[g] being that of grain g (m/s). A material no grain
+   * uses does not set the explicit time step (122).
+   */
   template <int dim>
   double
   max_wave_speed(
-    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials);
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
+    const std::vector<unsigned int>                        &grain_material);
 
-  /** State variables per point of a run: the most any material needs. */
+  /**
+   * State variables per point of a run: the most that a material of a
+   * grain needs (zero when every grain is elastic, whatever else is
+   * declared).
+   */
   template <int dim>
   unsigned int
   n_state_variables(
-    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials);
+    const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
+    const std::vector<unsigned int>                        &grain_material);
 
   /** A 2D (x-y) tensor as the in-plane part of a 3D one; 3D unchanged. */
   template <int dim>
