@@ -65,63 +65,66 @@ subsection Boundary
 %s
 end
 """
-STATISTICS_ONLY = """
+
+
+def statistics_only(stress_diagnostics=False):
+    """Output: a statistics row every step, no frames."""
+    return """
 subsection Output
-  set Output interval     = 0
-  set Write grid          = false
-  set Statistics interval = 1
-  set Progress interval   = 0
+  set Output interval          = 0
+  set Write grid               = false
+  set Statistics interval      = 1
+  set Progress interval        = 0
+  set Write stress diagnostics = %s
 end
-"""
+""" % ("true" if stress_diagnostics else "false")
 
 
-def disk(number, centre, velocity):
+def disk(number, centre, velocity, radius=0.25):
     return """
   subsection Grain %d
     set Shape    = disk
     set Center   = %s
-    set Radius   = 0.25
+    set Radius   = %g
     set Material = elastic
     set Velocity = %s
-  end""" % (number, centre, velocity)
+  end""" % (number, centre, radius, velocity)
+
+
+def single_grain_2d(stress_diagnostics):
+    return ("set Dimension = 2\nsubsection Geometry\n  set Lower corner = 0, 0\n"
+            "  set Upper corner = 1.2, 1.2\n  set Number of cells = 120, 120\nend\n"
+            + ELASTIC + "subsection Grains\n  set Number of grains = 1\n"
+            "  set Points per cell = 2\n" + disk(1, "0.6, 0.6", "1, 0.5", 0.4) + "\nend\n"
+            + OPEN_SIDES % "" + statistics_only(stress_diagnostics)
+            + "subsection Time integration\n  set End time = 0.04\nend\n")
 
 
 # name: (what it leaves unused, scene text). Grids of 120^2 and 32^3 cells.
 SCENES = {
-    "single grain 2D": (
-        "one elastic disk in free flight, open sides",
-        "set Dimension = 2\nsubsection Geometry\n  set Lower corner = 0, 0\n"
-        "  set Upper corner = 1.2, 1.2\n  set Number of cells = 120, 120\nend\n"
-        + ELASTIC + "subsection Grains\n  set Number of grains = 1\n  set Points per cell = 2\n"
-        + disk(1, "0.6, 0.6", "1, 0.5").replace("0.25", "0.4") + "\nend\n"
-        + OPEN_SIDES % "" + STATISTICS_ONLY
-        + "subsection Time integration\n  set End time = 0.04\nend\n"),
+    "single grain 2D": ("one elastic disk in free flight, open sides",
+                        single_grain_2d(False)),
     # What the stress diagnostics cost where a scene asks for them.
-    "single grain 2D, stress diagnostics on": None,
+    "single grain 2D, stress diagnostics on": (
+        "as single grain 2D with Output/Write stress diagnostics = true",
+        single_grain_2d(True)),
     "two grains apart 2D": (
         "two elastic disks that never touch, no bonds, walls no grain reaches",
         "set Dimension = 2\nsubsection Geometry\n  set Lower corner = 0, 0\n"
         "  set Upper corner = 1.2, 1.2\n  set Number of cells = 120, 120\nend\n"
         + ELASTIC + "subsection Grains\n  set Number of grains = 2\n  set Points per cell = 2\n"
         + disk(1, "0.3, 0.6", "0, 0.5") + disk(2, "0.9, 0.6", "0, -0.5") + "\nend\n"
-        + STATISTICS_ONLY
+        + statistics_only()
         + "subsection Time integration\n  set End time = 0.04\nend\n"),
     "single grain 3D": (
         "one elastic ball in free flight, open sides",
         "set Dimension = 3\nsubsection Geometry\n  set Lower corner = 0, 0, 0\n"
         "  set Upper corner = 1.2, 1.2, 1.2\n  set Number of cells = 32, 32, 32\nend\n"
         + ELASTIC + "subsection Grains\n  set Number of grains = 1\n  set Points per cell = 2\n"
-        + disk(1, "0.6, 0.6, 0.6", "1, 0.5, 0").replace("0.25", "0.4") + "\nend\n"
-        + (OPEN_SIDES % "  set Front = open\n  set Back = open") + STATISTICS_ONLY
+        + disk(1, "0.6, 0.6, 0.6", "1, 0.5, 0", 0.4) + "\nend\n"
+        + (OPEN_SIDES % "  set Front = open\n  set Back = open") + statistics_only()
         + "subsection Time integration\n  set End time = 0.2\nend\n"),
 }
-
-
-SCENES["single grain 2D, stress diagnostics on"] = (
-    "as single grain 2D with Output/Write stress diagnostics = true",
-    SCENES["single grain 2D"][1].replace(
-        "  set Write grid          = false\n",
-        "  set Write grid          = false\n  set Write stress diagnostics = true\n"))
 
 
 def ensure_perf():
