@@ -3,6 +3,7 @@
 rank:
 
     python3 benchmarks/preconditioners.py table1 [--cells 64] [--rebuild 1]
+        [--threshold 0]
     python3 benchmarks/preconditioners.py block [--cells 100,200,400]
         [--factors 10,25,50,100,400] [--steps 8]
     python3 benchmarks/preconditioners.py plate [--factors 25,50,100,400]
@@ -69,12 +70,14 @@ def print_run(label, r, extra=""):
     sys.stdout.flush()
 
 
-def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None):
+def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None, threshold=None):
     text = "\nsubsection Implicit solver\n  set Preconditioner = %s\n" % preconditioner
     if coupling:
         text += "  set Preconditioner coupling = %s\n" % coupling
     if rebuild:
         text += "  set Preconditioner rebuild interval = %d\n" % rebuild
+    if threshold:
+        text += "  set Preconditioner rebuild threshold = %g\n" % threshold
     if levels:
         text += "  set Multigrid levels = %d\n" % levels
     if krylov:
@@ -82,18 +85,23 @@ def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None
     return text + "end\n"
 
 
-def table1(gmpm, work, cells, rebuild):
+def table1(gmpm, work, cells, rebuild, threshold):
     base = open(os.path.join(TOP, "prm", "rebounding_grain_implicit.prm")).read()
     base = substitute(base, "Number of cells", "%d, %d" % (cells, cells))
     base = substitute(base, "End time", "0.5e-6")
     print("Table I: rebounding grain, %d x %d grid, t = 0.5 us, <= 10 Krylov vectors, "
-          "preconditioner rebuilt every %d steps" % (cells, cells, rebuild))
+          "preconditioner rebuilt every %d steps%s" % (
+              cells, cells, rebuild,
+              " or after a step above %g GMRES per Newton iteration" % threshold if threshold else ""))
     print(HEADER + "  max|dE|/E0")
     runs = [("no preconditioner", solver("none", krylov=10)),
-            ("weighted Jacobi (1 level)", solver("weighted Jacobi", krylov=10, rebuild=rebuild)),
-            ("algebraic multigrid", solver("algebraic multigrid", krylov=10, rebuild=rebuild))]
+            ("weighted Jacobi (1 level)",
+             solver("weighted Jacobi", krylov=10, rebuild=rebuild, threshold=threshold)),
+            ("algebraic multigrid",
+             solver("algebraic multigrid", krylov=10, rebuild=rebuild, threshold=threshold))]
     runs += [("geometric multigrid, %d levels" % l,
-              solver("geometric multigrid", l, 10, rebuild)) for l in range(2, 7)]
+              solver("geometric multigrid", l, 10, rebuild, threshold=threshold))
+             for l in range(2, 7)]
     for index, (label, extra) in enumerate(runs):
         r = run(gmpm, work, "table1_%d" % index, base + extra)
         print_run(label, r, "%10.4f" % r.get("max_energy_change", math.nan))
@@ -147,11 +155,13 @@ def main():
     parser.add_argument("--steps", type=int, default=8)
     parser.add_argument("--rebuild", type=int, default=1,
                         help="table1: Preconditioner rebuild interval")
+    parser.add_argument("--threshold", type=float, default=0,
+                        help="table1: Preconditioner rebuild threshold")
     args = parser.parse_args()
     gmpm = build_gmpm()
     with tempfile.TemporaryDirectory() as work:
         if args.which == "table1":
-            table1(gmpm, work, int(args.cells or 64), args.rebuild)
+            table1(gmpm, work, int(args.cells or 64), args.rebuild, args.threshold)
         elif args.which == "block":
             block(gmpm, work, [int(c) for c in (args.cells or "100,200,400").split(",")],
                   [float(k) for k in (args.factors or "10,25,50,100,400").split(",")],

@@ -10,8 +10,11 @@
 //   for byte (17 digits).
 // - Under mpirun=2 also on another number of ranks: the 2-rank run resumed
 //   on one rank, and a 1-rank run resumed on two, agree with the run they
-//   continue to 1e-10 of each column's largest value (plus 1e-3 for
-//   columns that are round-off, such as a momentum of 1e-16).
+//   continue to 1e-10 (explicit) or 5e-10 (implicit) of each column's
+//   largest value (plus 1e-3 for columns that are round-off, such as a
+//   momentum of 1e-16). The sums of another number of ranks round
+//   differently, and Newton and GMRES carry that into the iterates: the
+//   implicit runs differ by up to 1.5e-10 (mean_stress_xy of a grain).
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -130,7 +133,7 @@ main(int argc, char **argv)
           resumed(name + "_serial", name + "_1to2", implicit, world);
           if (serial != MPI_COMM_NULL)
             MPI_Comm_free(&serial);
-          const double tolerance = 1e-10, floor = 1e-3;
+          const double tolerance = implicit ? 5e-10 : 1e-10, floor = 1e-3;
           deallog
             << name << " resumed on 1 of 2 ranks, within " << tolerance << ": "
             << check(max_relative_difference(full,

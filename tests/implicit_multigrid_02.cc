@@ -15,9 +15,7 @@
 // Every step converges with no halving of dt, and the geometric multigrid
 // needs fewer GMRES iterations per Newton iteration than weighted Jacobi.
 
-#include <gmpm/parameters/run_parameters.h>
-#include <gmpm/simulator/simulator.h>
-
+#include "run_scene.h"
 #include "scenes.h"
 #include "statistics_table.h"
 #include "tests.h"
@@ -68,13 +66,7 @@ subsection Implicit solver
   set Maximum linear iterations = 10
   set Preconditioner            = )" +
                preconditioner + "\nend\n" + output_section(name));
-  gmpm::parameters::RunParameters<dim> prm;
-  prm.read(name + ".prm");
-  gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
-  simulator.initialize();
-  while (simulator.advance())
-    ;
-  const gmpm::RunSummary summary = simulator.finish();
+  const gmpm::RunSummary summary = run_to_end<dim>(name + ".prm");
   const StatisticsTable  statistics(name + "/statistics.csv");
   converged = all_steps_converged(statistics, 1e-6) && summary.halvings == 0;
   return double(summary.linear_iterations) / summary.newton_iterations;

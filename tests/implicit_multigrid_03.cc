@@ -15,9 +15,7 @@
 // The counts are printed, so that the run on two ranks is compared with
 // the one on one rank.
 
-#include <gmpm/parameters/run_parameters.h>
-#include <gmpm/simulator/simulator.h>
-
+#include "run_scene.h"
 #include "scenes.h"
 #include "statistics_table.h"
 #include "tests.h"
@@ -65,13 +63,7 @@ subsection Implicit solver
   set Preconditioner            = geometric multigrid
   set Preconditioner coupling   = )" +
                coupling + "\nend\n" + output_section(name));
-  gmpm::parameters::RunParameters<2> prm;
-  prm.read(name + ".prm");
-  gmpm::Simulator<2> simulator(prm, MPI_COMM_WORLD);
-  simulator.initialize();
-  while (simulator.advance())
-    ;
-  const gmpm::RunSummary summary = simulator.finish();
+  const gmpm::RunSummary summary = run_to_end(name + ".prm");
   const StatisticsTable  statistics(name + "/statistics.csv");
   return {double(summary.linear_iterations) / summary.newton_iterations,
           summary.halvings,

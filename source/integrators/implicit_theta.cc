@@ -85,6 +85,12 @@ namespace gmpm
       }
 
     ++steps_since_probing;
+    // A preconditioner that let GMRES exceed the threshold in this step is
+    // probed again in the next one, whatever the rebuild interval.
+    if (parameters.rebuild_threshold > 0 &&
+        totals.linear_iterations >
+          parameters.rebuild_threshold * totals.newton_iterations)
+      steps_since_probing = parameters.rebuild_interval;
     TimerOutput::Scope t(context.timer, "implicit commit");
     // The converged attempt's residual: same dt and unknowns.
     StepReport report = residual->commit(x);

@@ -141,6 +141,17 @@ namespace gmpm
                           "probes in every step; reuse saves residual "
                           "evaluations where contacts change slowly, but a "
                           "stale preconditioner slows GMRES at impacts.");
+        prm.declare_entry("Preconditioner rebuild threshold",
+                          "0",
+                          Patterns::Double(0),
+                          "GMRES iterations per Newton iteration (-) above "
+                          "which a step's preconditioner is probed again "
+                          "for the next step, before the rebuild interval "
+                          "is over; 0 rebuilds by the interval alone. With "
+                          "a threshold a long interval costs little: the "
+                          "preconditioner is kept while it works and "
+                          "rebuilt when contacts or deformation have made "
+                          "it stale.");
         prm.declare_entry("Maximum time step factor",
                           "2.5",
                           Patterns::Double(),
@@ -209,7 +220,8 @@ namespace gmpm
         check(jacobi_weight > 0 && jacobi_weight <= 1,
               "Jacobi weight",
               "must satisfy 0 < w <= 1.");
-        rebuild_interval = prm.get_integer("Preconditioner rebuild interval");
+        rebuild_interval  = prm.get_integer("Preconditioner rebuild interval");
+        rebuild_threshold = prm.get_double("Preconditioner rebuild threshold");
         max_time_step_factor = prm.get_double("Maximum time step factor");
         check(max_time_step_factor > 0,
               "Maximum time step factor",

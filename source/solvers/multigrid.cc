@@ -397,7 +397,7 @@ namespace gmpm
               for (int i = 0; i < b.MyLength(); ++i)
                 if (fixed[i])
                   y_fixed[i] = b[i] / fixed_diagonal[i];
-              fine.Multiply(false, y_fixed, r);
+              fixed_columns->Multiply(false, y_fixed, r);
               r.Update(1., b, -1.);
               cycle(0, r, z);
               Y(v)->Update(1., y_fixed, 1., z, 0.);
@@ -473,7 +473,9 @@ namespace gmpm
          * residual sets without the others), and return A without their
          * columns off the diagonal. The V-cycle then works on the
          * unknowns that are free, and A stays as symmetric as the free
-         * part of it is.
+         * part of it is. The columns of the fixed unknowns are kept in
+         * fixed_columns, which takes the fixed velocities out of the
+         * right-hand side at the cost of their few entries.
          */
         std::shared_ptr<Epetra_CrsMatrix>
         without_fixed_columns(const Epetra_CrsMatrix &A,
@@ -503,12 +505,14 @@ namespace gmpm
           column_fixed.Import(is_fixed,
                               Epetra_Import(A.ColMap(), A.RowMap()),
                               Insert);
-          auto                result = std::make_shared<Epetra_CrsMatrix>(Copy,
+          auto result = std::make_shared<Epetra_CrsMatrix>(Copy,
                                                            A.RowMap(),
                                                            A.ColMap(),
                                                            A.MaxNumEntries());
-          std::vector<double> kept_values;
-          std::vector<int>    kept_columns;
+          fixed_columns =
+            std::make_unique<Epetra_CrsMatrix>(Copy, A.RowMap(), A.ColMap(), 0);
+          std::vector<double> kept_values, fixed_values;
+          std::vector<int>    kept_columns, fixed_column_indices;
           for (int i = 0; i < n; ++i)
             {
               int     entries;
@@ -517,19 +521,33 @@ namespace gmpm
               A.ExtractMyRowView(i, entries, values, columns);
               kept_values.clear();
               kept_columns.clear();
+              fixed_values.clear();
+              fixed_column_indices.clear();
               for (int k = 0; k < entries; ++k)
-                if (column_fixed[columns[k]] == 0 ||
-                    A.GCID(columns[k]) == A.GRID(i))
-                  {
-                    kept_values.push_back(values[k]);
-                    kept_columns.push_back(columns[k]);
-                  }
+                {
+                  if (column_fixed[columns[k]] == 0 ||
+                      A.GCID(columns[k]) == A.GRID(i))
+                    {
+                      kept_values.push_back(values[k]);
+                      kept_columns.push_back(columns[k]);
+                    }
+                  if (column_fixed[columns[k]] != 0)
+                    {
+                      fixed_values.push_back(values[k]);
+                      fixed_column_indices.push_back(columns[k]);
+                    }
+                }
               result->InsertMyValues(i,
                                      kept_values.size(),
                                      kept_values.data(),
                                      kept_columns.data());
+              fixed_columns->InsertMyValues(i,
+                                            fixed_values.size(),
+                                            fixed_values.data(),
+                                            fixed_column_indices.data());
             }
           result->FillComplete(A.DomainMap(), A.RangeMap());
+          fixed_columns->FillComplete(A.DomainMap(), A.RangeMap());
           return result;
         }
 
@@ -564,8 +582,10 @@ namespace gmpm
         const Epetra_CrsMatrix &fine;
         /** The fixed unknowns (rows of the diagonal alone) and their
          *  diagonal entries. */
-        std::vector<bool>                     fixed;
-        std::vector<double>                   fixed_diagonal;
+        std::vector<bool>   fixed;
+        std::vector<double> fixed_diagonal;
+        /** The entries of the fine operator in the fixed unknowns' columns. */
+        std::unique_ptr<Epetra_CrsMatrix>     fixed_columns;
         std::vector<Level>                    levels;
         std::unique_ptr<Epetra_Vector>        coarse_x, coarse_b;
         std::unique_ptr<Epetra_LinearProblem> coarse_problem;

@@ -1,3 +1,4 @@
+#include <gmpm/solvers/flexible_gmres.h>
 #include <gmpm/solvers/multigrid.h>
 #include <gmpm/solvers/newton_krylov.h>
 #include <gmpm/solvers/probed_jacobian.h>
@@ -14,7 +15,6 @@
 #include <NOX_Epetra_Interface_Jacobian.H>
 #include <NOX_Epetra_Interface_Preconditioner.H>
 #include <NOX_Epetra_Interface_Required.H>
-#include <NOX_Epetra_LinearSystem_AztecOO.H>
 #include <NOX_Epetra_Vector.H>
 #include <NOX_StatusTest_Combo.H>
 #include <NOX_StatusTest_FiniteValue.H>
@@ -558,49 +558,22 @@ namespace gmpm
         newton.set("Forcing Term Method", "Constant");
       newton.set("Rescue Bad Newton Solve", true);
       Teuchos::ParameterList &linear = newton.sublist("Linear Solver");
-      linear.set("Aztec Solver", "GMRES");
       linear.set("Max Iterations", int(parameters.max_linear_iterations));
-      linear.set("Size of Krylov Subspace",
-                 int(parameters.max_linear_iterations));
       linear.set("Tolerance", parameters.forcing_term); // Eq. (103)
-      linear.set("Convergence Test", "r0");
-      linear.set("Output Frequency", 0);
-      linear.set("Output Solver Details", true);
-      linear.set("Throw Error on Prec Failure", true);
 
       auto residual = Teuchos::rcp(new Residual(system));
       auto jacobian = Teuchos::rcp(
         new JacobianOperator(map, *residual, parameters, communicator));
-      Teuchos::RCP<NOX::Epetra::LinearSystemAztecOO> linear_system;
-      if (parameters.preconditioner == parameters::Preconditioner::none)
-        {
-          linear.set("Preconditioner", "None");
-          const Teuchos::RCP<NOX::Epetra::Interface::Required> required =
-            residual;
-          const Teuchos::RCP<NOX::Epetra::Interface::Jacobian> interface =
-            jacobian;
-          const Teuchos::RCP<Epetra_Operator> op = jacobian;
-          linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
-            printing, linear, required, interface, op, clone));
-        }
-      else
-        {
-          linear.set("Preconditioner", "User Defined");
-          linear.set("Preconditioner Reuse Policy", "Rebuild");
-          Teuchos::RCP<ProbedPreconditioner> preconditioner;
-          if (parameters.preconditioner ==
-              parameters::Preconditioner::weighted_jacobi)
-            preconditioner = Teuchos::rcp(new JacobiPreconditioner(
-              map, *residual, parameters, communicator, *state.data));
-          else
-            preconditioner = Teuchos::rcp(new MultigridPreconditioner(
-              map, *residual, parameters, communicator, *state.data));
-          const Teuchos::RCP<NOX::Epetra::Interface::Preconditioner> interface =
-            preconditioner;
-          const Teuchos::RCP<Epetra_Operator> op = preconditioner;
-          linear_system = Teuchos::rcp(new NOX::Epetra::LinearSystemAztecOO(
-            printing, linear, jacobian, jacobian, interface, op, clone));
-        }
+      Teuchos::RCP<ProbedPreconditioner> preconditioner;
+      if (parameters.preconditioner ==
+          parameters::Preconditioner::weighted_jacobi)
+        preconditioner = Teuchos::rcp(new JacobiPreconditioner(
+          map, *residual, parameters, communicator, *state.data));
+      else if (parameters.preconditioner != parameters::Preconditioner::none)
+        preconditioner = Teuchos::rcp(new MultigridPreconditioner(
+          map, *residual, parameters, communicator, *state.data));
+      auto linear_system = Teuchos::rcp(
+        new FlexibleGmres(jacobian, jacobian, preconditioner, preconditioner));
       auto group = Teuchos::rcp(
         new NOX::Epetra::Group(printing, residual, clone, linear_system));
       group->disableLinearResidualComputation(true);
@@ -628,11 +601,10 @@ namespace gmpm
           report.failure = std::string("NOX: ") + e.what();
         }
 
-      report.newton_iterations = solver->getNumIterations();
-      report.linear_iterations =
-        linear.sublist("Output").get("Total Number of Linear Iterations", 0);
-      report.residual_evaluations          = residual->system.evaluations;
-      report.preconditioner_builds         = state.n_builds() - builds_before;
+      report.newton_iterations     = solver->getNumIterations();
+      report.linear_iterations     = linear_system->getLinearItersTotal();
+      report.residual_evaluations  = residual->system.evaluations;
+      report.preconditioner_builds = state.n_builds() - builds_before;
       const NOX::Abstract::Group &solution = solver->getSolutionGroup();
       report.relative_residual =
         solution.isF() ? solution.getNormF() / F_scale : NAN;

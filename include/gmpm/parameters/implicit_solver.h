@@ -81,6 +81,9 @@ namespace gmpm
       unsigned int multigrid_levels;
       /** Steps between probings of the preconditioner. */
       unsigned int rebuild_interval;
+      /** GMRES iterations per Newton iteration in a step above which the
+       *  next step probes again; 0 = the interval alone. */
+      double rebuild_threshold;
       /** k in dt <= k dt_exp (Tables III, V, VII). */
       double max_time_step_factor;
       /** Halvings of dt allowed in one step after Newton fails (8.2). */

@@ -64,11 +64,11 @@ namespace gmpm
 
     /**
      * Jacobian-free Newton-Krylov (Section 5) with Trilinos NOX: Newton
-     * with full steps; GMRES (AztecOO) on J dv = -F with J r from the
-     * finite difference (101)-(102) and at most 'Maximum linear
-     * iterations' Krylov vectors; forcing term (103)-(104); optionally
-     * right-preconditioned (107) by weighted Jacobi (112)-(115) or by a
-     * multigrid V-cycle on the probed Jacobian (ProbedJacobian) of the
+     * with full steps; flexible GMRES (FlexibleGmres, Belos) on J dv = -F
+     * with J r from the finite difference (101)-(102) and at most
+     * 'Maximum linear iterations' Krylov vectors; forcing term (103)-(104);
+     * optionally right-preconditioned (107) by weighted Jacobi (112)-(115) or
+     * by a multigrid V-cycle on the probed Jacobian (ProbedJacobian) of the
      * system's preconditioned residual (NonlinearSystem::
      * preconditioned_residual()). Trilinos types stay in the
      * implementation.
