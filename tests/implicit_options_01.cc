@@ -1,9 +1,12 @@
 // Options of the implicit solver on the rebounding grain (Section 8.3,
 // dt = 2.5 dt_exp, through the first wall impact to t = 0.5 us): the
 // Eisenstat-Walker forcing term, a Jacobi diagonal reused over 5 steps,
-// one Jacobi sweep, and theta = 0.75. Each run completes with every step
-// converged (||F|| / F_scale < 1e-6), keeps E^n <= E^0 (1 + 1e-6), and its
-// energy ledger closes: |E + dissipated - E^0| / E^0 < 0.01 at the end.
+// one Jacobi sweep, theta = 0.75, and the backtracking and polynomial line
+// searches (which must not cost more Newton iterations than full steps on
+// this smooth problem, where the full step is accepted). Each run completes
+// with every step converged (||F|| / F_scale < 1e-6), keeps E^n <= E^0 (1 +
+// 1e-6), and its energy ledger closes: |E + dissipated - E^0| / E^0 < 0.01 at
+// the end.
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -17,11 +20,15 @@ main(int argc, char **argv)
 {
   MPILogInit                                             log(argc, argv);
   const std::vector<std::pair<std::string, std::string>> options = {
+    {"full steps", "set Line search = full step"},
     {"Eisenstat-Walker", "set Forcing term method = Eisenstat-Walker"},
     {"diagonal reused over 5 steps", "set Preconditioner rebuild interval = 5"},
     {"one Jacobi sweep", "set Jacobi sweeps = 1"},
-    {"theta = 0.75", "set Theta = 0.75"}};
-  unsigned int n = 0;
+    {"theta = 0.75", "set Theta = 0.75"},
+    {"backtracking line search", "set Line search = backtrack"},
+    {"polynomial line search", "set Line search = polynomial"}};
+  unsigned int n                    = 0;
+  unsigned int full_step_iterations = 0;
   for (const auto &[title, entry] : options)
     {
       const std::string name = "implicit_options_01_" + std::to_string(n++);
@@ -51,5 +58,13 @@ main(int argc, char **argv)
               << statistics.back("total_energy") / E0 << ", GMRES/Newton "
               << double(summary.linear_iterations) / summary.newton_iterations
               << std::endl;
+      if (entry == "set Line search = full step")
+        full_step_iterations = summary.newton_iterations;
+      else if (entry.find("Line search") != std::string::npos)
+        deallog << title << ": Newton iterations " << summary.newton_iterations
+                << " (full steps " << full_step_iterations << "), not more "
+                << check(full_step_iterations > 0 &&
+                         summary.newton_iterations <= full_step_iterations)
+                << std::endl;
     }
 }

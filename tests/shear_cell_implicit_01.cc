@@ -1,10 +1,12 @@
-// The implicit shear cell of Table VII (prm/shear_cell_implicit.prm: 80
-// von Mises HMX disks sheared between attached walls, theta = 1/2, at most
-// 5 Newton and 5 GMRES iterations, weighted Jacobi, dt <= 10 dt_exp) over
-// its first 0.15 us (28 steps), while the grains begin to yield at their
-// contacts (issue 13). Measured: no step halved before 0.164 us, where
-// Newton first fails (9 iterations with the retry). Checked: the end is
-// reached with every step converged (||F|| / F_scale < 1e-6) and no
+// The implicit shear cell (prm/shear_cell_implicit.prm: 80 von Mises HMX
+// disks sheared between attached walls, theta = 1/2, weighted Jacobi,
+// dt <= 10 dt_exp, at most 10 Newton and 100 GMRES iterations with the
+// polynomial line search) over its first 0.3 us, while the grains begin
+// to yield at their contacts (issue 13). With Table VII's 5 Newton and 5
+// GMRES iterations and full steps, Newton fails from t = 0.161 us on and
+// dt is halved 21 times by 0.3 us; with the scene's settings not once
+// (measured: 53 steps, 2.06 Newton iterations per step). Checked: the end
+// is reached with every step converged (||F|| / F_scale < 1e-6) and no
 // halving, the grains have yielded (plastic dissipation > 0) and the
 // energy ledger of Eq. (85) closes to 2e-3 (measured 9e-4).
 
@@ -23,7 +25,7 @@ main(int argc, char **argv)
     last_settings_only(
       shipped_scene("shear_cell_implicit.prm") + R"(
 subsection Time integration
-  set End time = 1.5e-7
+  set End time = 3e-7
 end
 )" +
       output_section(name,
@@ -35,10 +37,10 @@ end
   const double           balance = statistics.back("energy_balance");
   deallog << statistics.size() - 1 << " steps to t = " << summary.end_time
           << ": end reached "
-          << check(std::abs(summary.end_time - 1.5e-7) < 1e-18)
-          << ", converged " << check(all_steps_converged(statistics, 1e-6))
-          << ", halvings " << summary.halvings << " "
-          << check(summary.halvings == 0) << std::endl;
+          << check(std::abs(summary.end_time - 3e-7) < 1e-18) << ", converged "
+          << check(all_steps_converged(statistics, 1e-6)) << ", halvings "
+          << summary.halvings << " " << check(summary.halvings == 0)
+          << std::endl;
   deallog << "Newton per step " << std::setprecision(4)
           << double(summary.newton_iterations) / (statistics.size() - 1)
           << ", GMRES/Newton "

@@ -62,6 +62,18 @@ namespace gmpm
                           "Eisenstat-Walker: eta_k = 0.9 (||F_k|| / "
                           "||F_k-1||)^2 clipped to [1e-6, 0.1], starting at "
                           "gamma.");
+        prm.declare_entry(
+          "Line search",
+          "full step",
+          Patterns::Selection("full step|backtrack|polynomial"),
+          "How far each Newton iterate moves along the update dv: full step = "
+          "the whole dv (the paper's); backtrack = dv halved until ||F|| "
+          "decreases; polynomial = the minimum of a quadratic, then cubic, "
+          "model of ||F||^2 along dv, shortened until ||F||^2 falls by a "
+          "fraction of its predicted decrease (Armijo-Goldstein). Each trial "
+          "step costs a residual evaluation; the line searches help where "
+          "||F|| stalls on kinks of the residual (yield, contact), with "
+          "enough GMRES iterations for a good dv.");
         prm.declare_entry("Forcing term",
                           "1e-3",
                           Patterns::Double(),
@@ -197,7 +209,12 @@ namespace gmpm
         forcing_term_method   = prm.get("Forcing term method") == "constant" ?
                                   ForcingTerm::constant :
                                   ForcingTerm::eisenstat_walker;
-        forcing_term          = prm.get_double("Forcing term");
+        const std::map<std::string, LineSearch> line_searches{
+          {"full step", LineSearch::full_step},
+          {"backtrack", LineSearch::backtrack},
+          {"polynomial", LineSearch::polynomial}};
+        line_search  = line_searches.at(prm.get("Line search"));
+        forcing_term = prm.get_double("Forcing term");
         check(forcing_term > 0 && forcing_term < 1,
               "Forcing term",
               "must satisfy 0 < gamma < 1.");

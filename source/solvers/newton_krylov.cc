@@ -25,6 +25,7 @@
 #include <cmath>
 #include <exception>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace gmpm
@@ -540,7 +541,12 @@ namespace gmpm
       printing.set("MyPID",
                    int(dealii::Utilities::MPI::this_mpi_process(communicator)));
       printing.set("Output Information", int(NOX::Utils::Error));
-      params->sublist("Line Search").set("Method", "Full Step");
+      const std::map<parameters::LineSearch, std::string> line_searches{
+        {parameters::LineSearch::full_step, "Full Step"},
+        {parameters::LineSearch::backtrack, "Backtrack"},
+        {parameters::LineSearch::polynomial, "Polynomial"}};
+      params->sublist("Line Search")
+        .set("Method", line_searches.at(parameters.line_search));
       Teuchos::ParameterList &direction = params->sublist("Direction");
       direction.set("Method", "Newton");
       Teuchos::ParameterList &newton = direction.sublist("Newton");

@@ -34,6 +34,20 @@ namespace gmpm
       geometric_multigrid
     };
 
+    /** How far along the Newton direction each iterate goes (NOX). */
+    enum class LineSearch
+    {
+      /** The whole Newton update. */
+      full_step,
+      /** Halve the step until ||F|| decreases. */
+      backtrack,
+      /**
+       * Minimise a quadratic, then cubic, model of ||F||^2 along the
+       * direction until the Armijo-Goldstein condition holds.
+       */
+      polynomial
+    };
+
     /** Which operator the preconditioners approximate. */
     enum class PreconditionerCoupling
     {
@@ -68,6 +82,7 @@ namespace gmpm
       /** Krylov vectors (GMRES iterations) per Newton iteration. */
       unsigned int max_linear_iterations;
       ForcingTerm  forcing_term_method;
+      LineSearch   line_search;
       /** gamma in Eq. (103). */
       double forcing_term;
       /** b in the finite-difference step (102). */

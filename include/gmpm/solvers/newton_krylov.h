@@ -64,7 +64,8 @@ namespace gmpm
 
     /**
      * Jacobian-free Newton-Krylov (Section 5) with Trilinos NOX: Newton
-     * with full steps; flexible GMRES (FlexibleGmres, Belos) on J dv = -F
+     * with full steps or a line search (Line search); flexible GMRES
+     * (FlexibleGmres, Belos) on J dv = -F
      * with J r from the finite difference (101)-(102) and at most
      * 'Maximum linear iterations' Krylov vectors; forcing term (103)-(104);
      * optionally right-preconditioned (107) by weighted Jacobi (112)-(115) or
