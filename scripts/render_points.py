@@ -26,6 +26,10 @@ def panel(frame, title, field, value_range, time, size):
     else:
         reader = pv.OpenDataFile(frame)
     reader.UpdatePipelineInformation()
+    reader.UpdatePipeline(time if time is not None else 0)
+    if field not in reader.PointData.keys():
+        raise SystemExit("render_points.py: %s has no point field '%s' (it has: %s)"
+                         % (frame, field, ", ".join(reader.PointData.keys())))
     view = pv.CreateView("RenderView")
     view.ViewSize = size
     view.OrientationAxesVisibility = 0
@@ -71,6 +75,8 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         for k, item in enumerate(args.frames):
             frame, _, title = item.partition(":")
+            if not os.path.isfile(frame):
+                parser.error("no such frame file: " + frame)
             view = panel(frame, title, args.field, args.range, args.time, size)
             image = os.path.join(work, "panel%d.png" % k)
             pv.SaveScreenshot(image, view, ImageResolution=size)
