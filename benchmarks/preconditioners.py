@@ -5,15 +5,17 @@ rank:
     python3 benchmarks/preconditioners.py table1 [--cells 64] [--rebuild 1]
         [--threshold 0]
     python3 benchmarks/preconditioners.py block [--cells 100,200,400]
-        [--factors 10,25,50,100,400] [--steps 8]
+        [--factors 10,25,50,100,400] [--steps 8] [--preconditioners P,Q]
     python3 benchmarks/preconditioners.py plate [--factors 25,50,100,400]
+        [--preconditioners P,Q]
 
 table1: Table I of the paper: the rebounding grain
 (prm/rebounding_grain_implicit.prm, theta = 1/2, dt <= 2.5 dt_exp) on a
 64 x 64 grid of the same domain (the grain 17 cells in radius) to
 t = 0.5 us, at most 10 Krylov vectors: no preconditioner, weighted Jacobi
-(the paper's one level), algebraic multigrid, and geometric multigrid with
-2 to 6 levels.
+(the paper's one level), the paper's multilevel V-cycle with 1 to 6 levels
+(1 = weighted Jacobi) and with post-smoothing (2 to 6 levels), algebraic
+multigrid, and geometric multigrid with 2 to 6 levels.
 
 block: mesh and step independence on the settling block
 (benchmarks/settling_block.prm): the block of n x n cells (2 x 2 points per
@@ -40,7 +42,8 @@ import sys
 import tempfile
 
 from gmpm_runs import TOP, build_gmpm, run as run_gmpm
-PRECONDITIONERS = ["weighted Jacobi", "algebraic multigrid", "geometric multigrid"]
+PRECONDITIONERS = ["weighted Jacobi", "multilevel", "multilevel post-smoothed", "algebraic multigrid",
+                   "geometric multigrid"]
 
 
 def substitute(text, key, value):
@@ -71,7 +74,13 @@ def print_run(label, r, extra=""):
 
 
 def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None, threshold=None):
-    text = "\nsubsection Implicit solver\n  set Preconditioner = %s\n" % preconditioner
+    """The Implicit solver subsection; "multilevel post-smoothed" is the
+    multilevel V-cycle with Multilevel post-smoothing = true."""
+    post = preconditioner == "multilevel post-smoothed"
+    text = "\nsubsection Implicit solver\n  set Preconditioner = %s\n" % (
+        "multilevel" if post else preconditioner)
+    if post:
+        text += "  set Multilevel post-smoothing = true\n"
     if coupling:
         text += "  set Preconditioner coupling = %s\n" % coupling
     if rebuild:
@@ -96,8 +105,14 @@ def table1(gmpm, work, cells, rebuild, threshold):
     print(HEADER + "  max|dE|/E0")
     runs = [("no preconditioner", solver("none", krylov=10)),
             ("weighted Jacobi (1 level)",
-             solver("weighted Jacobi", krylov=10, rebuild=rebuild, threshold=threshold)),
-            ("algebraic multigrid",
+             solver("weighted Jacobi", krylov=10, rebuild=rebuild, threshold=threshold))]
+    runs += [("multilevel V-cycle, %d levels" % l,
+              solver("multilevel", l, 10, rebuild, threshold=threshold))
+             for l in range(1, 7)]
+    runs += [("multilevel post-smoothed, %d levels" % l,
+              solver("multilevel post-smoothed", l, 10, rebuild, threshold=threshold))
+             for l in range(2, 7)]
+    runs += [("algebraic multigrid",
              solver("algebraic multigrid", krylov=10, rebuild=rebuild, threshold=threshold))]
     runs += [("geometric multigrid, %d levels" % l,
               solver("geometric multigrid", l, 10, rebuild, threshold=threshold))
@@ -118,7 +133,7 @@ def settling_block(cells, factor, steps, implicit):
     return text + "end\n"
 
 
-def block(gmpm, work, cells_list, factors, steps):
+def block(gmpm, work, cells_list, factors, steps, preconditioners=PRECONDITIONERS):
     print("settling block, %d implicit steps per run, one rank" % steps)
     print(HEADER + "  explicit steps")
     for cells in cells_list:
@@ -126,20 +141,20 @@ def block(gmpm, work, cells_list, factors, steps):
         explicit = e["seconds"] / e["steps"]
         print_run("%d^2 cells: explicit alpha = 0.25" % cells, e)
         for k in factors:
-            for p in PRECONDITIONERS:
+            for p in preconditioners:
                 name = "block_%d_%g_%s" % (cells, k, p.replace(" ", "_"))
                 r = run(gmpm, work, name, settling_block(cells, k, steps, True) + solver(p))
                 print_run("%d^2, %g dt_exp, %s" % (cells, k, p), r,
                           "%8.2f" % (r["seconds"] / r["steps"] / explicit) if "seconds" in r else "")
 
 
-def plate(gmpm, work, factors, steps):
+def plate(gmpm, work, factors, steps, preconditioners=PRECONDITIONERS):
     base = open(os.path.join(TOP, "benchmarks", "stiff_plate.prm")).read()
     print("settling block under a plate 1000 x stiffer, %d steps per run" % steps)
     print(HEADER)
     for k in factors:
         for coupling in ["per grain", "contact"]:
-            for p in PRECONDITIONERS:
+            for p in preconditioners:
                 text = substitute(base, "Maximum time step factor", str(k))
                 text += "\nsubsection Time integration\n  set Maximum number of steps = %d\nend\n" % steps
                 name = "plate_%g_%s_%s" % (k, p.replace(" ", "_"), coupling.replace(" ", "_"))
@@ -153,6 +168,8 @@ def main():
     parser.add_argument("--cells", default=None)
     parser.add_argument("--factors", default=None)
     parser.add_argument("--steps", type=int, default=8)
+    parser.add_argument("--preconditioners", default=",".join(PRECONDITIONERS),
+                        help="block and plate: comma-separated subset of " + ", ".join(PRECONDITIONERS))
     parser.add_argument("--rebuild", type=int, default=1,
                         help="table1: Preconditioner rebuild interval")
     parser.add_argument("--threshold", type=float, default=0,
@@ -165,10 +182,10 @@ def main():
         elif args.which == "block":
             block(gmpm, work, [int(c) for c in (args.cells or "100,200,400").split(",")],
                   [float(k) for k in (args.factors or "10,25,50,100,400").split(",")],
-                  args.steps)
+                  args.steps, args.preconditioners.split(","))
         else:
             plate(gmpm, work, [float(k) for k in (args.factors or "25,50,100,400").split(",")],
-                  args.steps)
+                  args.steps, args.preconditioners.split(","))
 
 
 if __name__ == "__main__":

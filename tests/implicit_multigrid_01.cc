@@ -1,7 +1,8 @@
-// The multigrid preconditioners in whole implicit runs: the rebounding
+// The multilevel preconditioners in whole implicit runs: the rebounding
 // grain on 32 x 32 cells (theta = 1/2, dt = 2.5 dt_exp, frictionless
 // walls, to 0.5 us: one wall impact; about 3000 unknowns, so the geometric
-// multigrid has a coarse level) with weighted Jacobi, algebraic and
+// multigrid has a coarse level) with weighted Jacobi, the paper's
+// multilevel V-cycle (2 levels, its best on this grain), algebraic and
 // geometric multigrid:
 //
 // - every run keeps the energy bound of theta = 1/2, E^n <= E^0 (1 + 1e-6)
@@ -10,10 +11,12 @@
 //   tolerance: final energy and x-momentum within (steps x 1e-6) of E^0
 //   and of the initial |momentum|, since each step converges to ||F|| /
 //   F_scale < 1e-6 (measured 1.5e-4 to 4.2e-4 against 6.2e-4);
-// - neither multigrid needs more Krylov iterations per Newton iteration
-//   than weighted Jacobi (measured 3.01 algebraic, 2.63 geometric, 3.01
-//   weighted Jacobi); the geometric one's totals are printed, since its
-//   V-cycle does not depend on the partition (the same on 1 and 2 ranks).
+// - no multilevel preconditioner needs more Krylov iterations per Newton
+//   iteration than weighted Jacobi (measured 3.01 algebraic, 2.63
+//   geometric, 2.83 multilevel, 3.01 weighted Jacobi); the totals of the
+//   geometric multigrid and the multilevel V-cycle are printed, since
+//   their V-cycles do not depend on the partition (the same on 1 and 2
+//   ranks).
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -45,7 +48,11 @@ run(const std::string &preconditioner, const std::string &name)
                          "  set Characteristic velocity = 100\n"
                          "  set Maximum linear iterations = 10\n"
                          "  set Preconditioner = " +
-                           preconditioner + "\nend\n",
+                           preconditioner +
+                           (preconditioner == "multilevel" ?
+                              "\n  set Multigrid levels = 2" :
+                              "") +
+                           "\nend\n",
                          "",
                          "32");
   gmpm::parameters::RunParameters<dim> prm;
@@ -77,7 +84,7 @@ main(int argc, char **argv)
   const double jacobi_rate =
     double(jacobi.summary.linear_iterations) / jacobi.summary.newton_iterations;
   for (const std::string preconditioner :
-       {"algebraic multigrid", "geometric multigrid"})
+       {"multilevel", "algebraic multigrid", "geometric multigrid"})
     {
       const Run    r = run(preconditioner,
                         "implicit_multigrid_01_" + preconditioner.substr(0, 3));
@@ -107,7 +114,7 @@ main(int argc, char **argv)
       deallog << "  Krylov iterations per Newton iteration at most weighted "
                  "Jacobi's: "
               << check(rate <= jacobi_rate) << std::endl;
-      if (preconditioner == "geometric multigrid")
+      if (preconditioner != "algebraic multigrid")
         deallog << "  Newton iterations " << r.summary.newton_iterations
                 << ", Krylov iterations " << r.summary.linear_iterations
                 << std::endl;

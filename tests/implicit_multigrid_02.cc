@@ -1,10 +1,14 @@
-// The geometric multigrid preconditioner in 3D and across periodic sides,
-// against weighted Jacobi on the same steps:
+// The geometric multigrid and the paper's multilevel V-cycle (all levels,
+// coarse particles) in 3D and across periodic sides, against weighted
+// Jacobi on the same steps:
 //
 // - 3D: an elastic block (E = 10 MPa) on a sticking floor under gravity,
 //   12 x 12 x 11 cells, 6 steps of 25 dt_exp (trilinear prolongation,
 //   27 x 3 probing colours; measured 3.0 GMRES iterations per Newton
-//   iteration against 9.9);
+//   iteration, multilevel 5.0, against 9.9), with Jacobi weight 0.55: in
+//   3D at this step lambda_max(D^-1 J~) is about 3.1, so the paper's 0.67
+//   diverges (weighted Jacobi then took 123 Newton iterations and 5
+//   halvings for the 6 steps, 11 and none with 0.55);
 // - 2D periodic: two blocks moving towards each other across a periodic
 //   side, frictional contact and a frictional floor, 20 steps of
 //   10 dt_exp (the coarse lattice wraps around too; contact between the
@@ -12,8 +16,10 @@
 //   more iterations than for one grain: measured 8.0 against 10, the cap,
 //   for weighted Jacobi).
 //
-// Every step converges with no halving of dt, and the geometric multigrid
-// needs fewer GMRES iterations per Newton iteration than weighted Jacobi.
+// Every step converges with no halving of dt, and both multilevel
+// preconditioners need fewer GMRES iterations per Newton iteration than
+// weighted Jacobi (multilevel: 5.0 in 3D, 9.33 against 10.0 periodic; the
+// coarse levels wrap around periodic sides).
 
 #include "run_scene.h"
 #include "scenes.h"
@@ -41,6 +47,7 @@ subsection Time integration
 end
 subsection Implicit solver
   set Maximum time step factor = 25
+  set Jacobi weight            = 0.55
 end
 subsection Boundary
   set Bottom = wall
@@ -77,21 +84,30 @@ template <int dim>
 void
 compare(const std::string &label, const std::string &scene)
 {
-  bool         jacobi_converged, multigrid_converged;
-  const double jacobi    = krylov_per_newton<dim>(scene,
+  bool         jacobi_converged;
+  const double jacobi = krylov_per_newton<dim>(scene,
                                                "weighted Jacobi",
                                                "implicit_multigrid_02_wj",
                                                jacobi_converged);
-  const double multigrid = krylov_per_newton<dim>(scene,
-                                                  "geometric multigrid",
-                                                  "implicit_multigrid_02_gmg",
-                                                  multigrid_converged);
   deallog << label << ": GMRES/Newton weighted Jacobi " << std::setprecision(3)
-          << jacobi << ", geometric multigrid " << multigrid << std::endl;
-  deallog << label << ": every multigrid step converged, no halving: "
-          << check(multigrid_converged) << std::endl;
-  deallog << label << ": fewer GMRES iterations per Newton iteration: "
-          << check(multigrid < jacobi) << std::endl;
+          << jacobi << std::endl;
+  for (const std::string preconditioner : {"geometric multigrid", "multilevel"})
+    {
+      bool         converged;
+      const double rate = krylov_per_newton<dim>(scene,
+                                                 preconditioner,
+                                                 "implicit_multigrid_02_" +
+                                                   preconditioner.substr(0, 3),
+                                                 converged);
+      deallog << label << ", " << preconditioner << ": GMRES/Newton " << rate
+              << std::endl;
+      deallog << label << ", " << preconditioner
+              << ": every step converged, no halving: " << check(converged)
+              << std::endl;
+      deallog << label << ", " << preconditioner
+              << ": fewer GMRES iterations per Newton iteration: "
+              << check(rate < jacobi) << std::endl;
+    }
 }
 
 

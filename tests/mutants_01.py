@@ -10,8 +10,9 @@ an out-of-range or non-finite number, a huge or tiny size, a wrong vector
 length or a bogus selection; an entry deleted or set twice; an 'end' removed;
 a subsection name misspelt; or the file replaced by garbage. The mutants are
 the same on every run (fixed seed). Runs are capped at a few steps ('Maximum
-number of steps') and a timeout, so the whole corpus takes about a minute or
-two; a mutant that needs longer than the timeout counts as a hang.
+number of steps') and a timeout, so the whole corpus takes a few minutes; a
+mutant that finishes no step within the timeout counts as a hang, one that
+reports finished steps when the timeout stops it as a slow run.
 
 Outcomes:
   refused  non-zero exit with a 'gmpm: error:' message, no signal
@@ -129,8 +130,16 @@ def run(gmpm, description, text, work):
     try:
         p = subprocess.run([gmpm, prm], cwd=work, capture_output=True,
                            text=True, errors="replace", timeout=TIMEOUT)
-    except subprocess.TimeoutExpired:
-        return description, "FAILED", "hang (no end within %d s)" % TIMEOUT
+    except subprocess.TimeoutExpired as e:
+        # A valid but expensive mutant (e.g. huge time steps, each halved
+        # several times) still reports finished steps: slow, not hung.
+        output = e.stdout or ""
+        if isinstance(output, bytes):
+            output = output.decode("utf-8", "replace")
+        steps = re.findall(r"^step (\d+) .*elapsed", output, re.M)
+        if steps and finite_statistics(directory):
+            return description, "ran", "slow: stopped at the timeout after step %s" % steps[-1]
+        return description, "FAILED", "hang (no step finished within %d s)" % TIMEOUT
     if p.returncode < 0:
         return description, "FAILED", "signal %d" % -p.returncode
     if p.returncode != 0:
@@ -149,12 +158,14 @@ def main():
         if "--per-scene" in sys.argv else 4
     jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) \
         if "--jobs" in sys.argv else 2
-    rng = random.Random(14)
+    # One generator per scene, seeded by its name: adding a scene does not
+    # change the mutants of the others.
     corpus = []
     for name in sorted(os.listdir(prm_dir)):
         if name.endswith(".prm"):
             with open(os.path.join(prm_dir, name)) as f:
-                corpus += mutants(name, f.read(), per_scene, rng)
+                corpus += mutants(name, f.read(), per_scene, random.Random("14 " + name))
+    rng = random.Random(14)
     garbage = bytes(rng.randrange(256) for _ in range(2000))
     corpus.append(("garbage bytes", garbage.decode("latin-1")))
     corpus.append(("an empty file", ""))

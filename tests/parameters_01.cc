@@ -128,6 +128,10 @@ main(int argc, char **argv)
       with("set End time",
            "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
            "Preconditioner = multigrid"));
+  run("geometric multigrid of one level",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
+           "Preconditioner = geometric multigrid\n  set Multigrid levels = 1"));
   run("elastic plastic without yield stress",
       with("set Density",
            "    set Density = 2000\n    set Model = elastic plastic\n    set "

@@ -1,5 +1,7 @@
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/integrators/trial_momentum.h>
+#include <gmpm/multilevel/coarse_particle_levels.h>
+#include <gmpm/particles/point_properties.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -344,6 +346,53 @@ namespace gmpm
                   if (other->grain != g)
                     add(other->grain, other->dof + dofs[k] % dim, col);
               }
+  }
+
+
+  template <int dim>
+  std::unique_ptr<solvers::CoarseLevels>
+  ThetaResidual<dim>::coarse_levels(const unsigned int n_levels)
+  {
+    using Levels = CoarseParticleLevels<dim>;
+    using PP     = PointProperties<dim>;
+    std::vector<typename Levels::FinePoint> points;
+    context.transfer.for_each_point(
+      grains,
+      [&](const unsigned int                   grain,
+          const std::array<unsigned int, dim> &cell,
+          const Point<dim>                    &xi,
+          const double                        *q) {
+        if (!context.prescribed_motion.is_driven(grain))
+          points.push_back({grain,
+                            cell,
+                            xi,
+                            q[PP::mass],
+                            q[PP::volume],
+                            PP::get_tensor(q, PP::stress)});
+      });
+    std::vector<typename Levels::Elasticity> elasticity(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      {
+        const MaterialModel<dim> &material = context.transfer.material(g);
+        const double              mu       = material.shear_modulus();
+        elasticity[g] = {material.bulk_modulus() - 2. / 3. * mu, mu};
+      }
+    std::vector<Location> locations(unknowns.size());
+    std::vector<double>   mass(unknowns.size());
+    for (unsigned int j = 0; j < unknowns.size(); ++j)
+      {
+        locations[j] = location(j);
+        mass[j]      = fallback_diagonal(j);
+      }
+    return std::make_unique<Levels>(
+      points,
+      elasticity,
+      lattice(),
+      locations,
+      mass,
+      theta * dt,
+      n_levels,
+      context.grid.triangulation().get_communicator());
   }
 
 

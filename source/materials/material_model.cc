@@ -34,6 +34,22 @@ namespace gmpm
 
 
   template <int dim>
+  double
+  MaterialModel<dim>::bulk_modulus() const
+  {
+    return K;
+  }
+
+
+  template <int dim>
+  double
+  MaterialModel<dim>::shear_modulus() const
+  {
+    return mu;
+  }
+
+
+  template <int dim>
   unsigned int
   MaterialModel<dim>::n_state_variables() const
   {

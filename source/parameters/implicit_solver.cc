@@ -87,13 +87,24 @@ namespace gmpm
         prm.declare_entry("Preconditioner",
                           "weighted Jacobi",
                           Patterns::Selection("none|weighted Jacobi|"
+                                              "multilevel|"
                                               "algebraic multigrid|geometric "
                                               "multigrid"),
                           "Right preconditioner of GMRES, Eq. (107), of the "
                           "residual chosen by Preconditioner coupling: none; "
                           "weighted Jacobi sweeps (112) on that residual "
                           "with the diagonal found by probing "
-                          "(115); or algebraic multigrid: one smoothed-"
+                          "(115); or multilevel: the paper's matrix-free "
+                          "V-cycle (Section 7.2), weighted Jacobi sweeps on "
+                          "the fine level and on coarse levels of twice the "
+                          "spacing each, built from coarse particles (one "
+                          "per occupied cell of the level below and grain, "
+                          "summed mass and volume, centre-of-mass position, "
+                          "volume-weighted stress) with the grains' elastic "
+                          "tangent and no walls or contact, mass-weighted "
+                          "restriction and bilinear prolongation (nodes held "
+                          "by walls are not corrected); or algebraic "
+                          "multigrid: one smoothed-"
                           "aggregation V-cycle (Trilinos ML) on its Jacobian, "
                           "assembled by the same "
                           "probes; or geometric multigrid: one V-cycle on "
@@ -134,13 +145,34 @@ namespace gmpm
         prm.declare_entry("Jacobi weight",
                           "0.67",
                           Patterns::Double(),
-                          "w in Eq. (112) (-), 0 < w <= 1.");
+                          "w in Eq. (112) (-), 0 < w <= 1. Sweeps converge "
+                          "only for w < 2 / lambda_max(D^-1 J): where the "
+                          "stiffness dominates the mass (large steps), "
+                          "lambda_max is about 2.4 in 2D but 3.1 in 3D, so "
+                          "the paper's 0.67 diverges in 3D there (use about "
+                          "0.55). The multilevel V-cycle's coarse levels cap "
+                          "it at 1.8 / lambda_max themselves.");
+        prm.declare_entry(
+          "Multilevel post-smoothing",
+          "false",
+          Patterns::Bool(),
+          "Whether the multilevel V-cycle repeats its Jacobi sweeps on each "
+          "level after adding the coarse correction (a standard V-cycle). "
+          "false: the paper's defect-correction V-cycle (Section 7.2), which "
+          "smooths only on the way down. true costs Jacobi sweeps more "
+          "residual evaluations per application and takes fewer GMRES "
+          "iterations.");
         prm.declare_entry("Multigrid levels",
                           "10",
-                          Patterns::Integer(2),
-                          "Most levels of the geometric multigrid, the grid "
-                          "of the run included; coarsening also stops when "
-                          "the coarsest level has at most 500 unknowns.");
+                          Patterns::Integer(1),
+                          "Most levels of the geometric multigrid (>= 2) or "
+                          "of the multilevel V-cycle (1 = weighted Jacobi), "
+                          "the grid of the run included. Coarsening also "
+                          "stops where a level would have fewer than one "
+                          "cell along a direction or a periodic direction "
+                          "has an odd number of cells, and for the "
+                          "geometric multigrid when the coarsest level has "
+                          "at most 500 unknowns.");
         prm.declare_entry("Preconditioner rebuild interval",
                           "1",
                           Patterns::Integer(1),
@@ -224,6 +256,7 @@ namespace gmpm
         const std::map<std::string, Preconditioner> preconditioners{
           {"none", Preconditioner::none},
           {"weighted Jacobi", Preconditioner::weighted_jacobi},
+          {"multilevel", Preconditioner::multilevel},
           {"algebraic multigrid", Preconditioner::algebraic_multigrid},
           {"geometric multigrid", Preconditioner::geometric_multigrid}};
         preconditioner = preconditioners.at(preconditioner_name);
@@ -232,8 +265,13 @@ namespace gmpm
             PreconditionerCoupling::contact :
             PreconditionerCoupling::per_grain;
         multigrid_levels = prm.get_integer("Multigrid levels");
-        jacobi_sweeps    = prm.get_integer("Jacobi sweeps");
-        jacobi_weight    = prm.get_double("Jacobi weight");
+        check(multigrid_levels >= 2 ||
+                preconditioner != Preconditioner::geometric_multigrid,
+              "Multigrid levels",
+              "must be >= 2 for the geometric multigrid.");
+        jacobi_sweeps             = prm.get_integer("Jacobi sweeps");
+        jacobi_weight             = prm.get_double("Jacobi weight");
+        multilevel_post_smoothing = prm.get_bool("Multilevel post-smoothing");
         check(jacobi_weight > 0 && jacobi_weight <= 1,
               "Jacobi weight",
               "must satisfy 0 < w <= 1.");

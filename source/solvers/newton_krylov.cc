@@ -2,6 +2,7 @@
 #include <gmpm/solvers/multigrid.h>
 #include <gmpm/solvers/newton_krylov.h>
 #include <gmpm/solvers/probed_jacobian.h>
+#include <gmpm/solvers/weighted_jacobi.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -38,6 +39,10 @@ namespace gmpm
       unsigned int builds = 0;
       /** Weighted Jacobi: the probed diagonal (115). */
       std::vector<double> diagonal;
+      /** Multilevel: the rows of the diagonal alone (nodes a wall holds),
+       *  which the coarse levels do not correct, and the coarse levels. */
+      std::vector<bool>             fixed;
+      std::unique_ptr<CoarseLevels> coarse;
       /** Multigrid: the probed Jacobian and the hierarchy built on it. */
       std::unique_ptr<ProbedJacobian>  jacobian;
       std::unique_ptr<Epetra_Operator> multigrid;
@@ -81,6 +86,14 @@ namespace gmpm
       to_std(const Epetra_MultiVector &v)
       {
         return std::vector<double>(v[0], v[0] + v.MyLength());
+      }
+
+
+      void
+      copy_to(const std::vector<double> &v, Epetra_MultiVector &Y)
+      {
+        for (int i = 0; i < Y.MyLength(); ++i)
+          Y[0][i] = v[i];
       }
 
 
@@ -144,6 +157,11 @@ namespace gmpm
                          std::vector<MatrixEntry> &entries) override
         {
           system.jacobian_entries(c, difference, entries);
+        }
+        std::unique_ptr<CoarseLevels>
+        coarse_levels(const unsigned int n_levels) override
+        {
+          return system.coarse_levels(n_levels);
         }
 
         unsigned int evaluations = 0;
@@ -316,8 +334,7 @@ namespace gmpm
           const std::vector<double> r = to_std(X);
           std::vector<double>       Jr;
           difference(base_x, base_F, r, Jr, Kind::linearized);
-          for (int i = 0; i < Y.MyLength(); ++i)
-            Y[0][i] = Jr[i];
+          copy_to(Jr, Y);
           return 0;
         }
 
@@ -420,24 +437,16 @@ namespace gmpm
         ApplyInverse(const Epetra_MultiVector &X,
                      Epetra_MultiVector       &Y) const override
         {
-          const std::vector<double>  V = to_std(X);
-          const std::vector<double> &D = state.diagonal;
-          const double               w = parameters.jacobi_weight;
-          std::vector<double>        y(V.size()), My;
-          for (unsigned int i = 0; i < V.size(); ++i)
-            y[i] = w * V[i] / D[i];
-          for (unsigned int s = 1; s < parameters.jacobi_sweeps; ++s)
-            {
-              difference(base_x,
-                         base_F,
-                         y,
-                         My,
-                         residual.system.preconditioned_residual());
-              for (unsigned int i = 0; i < V.size(); ++i)
-                y[i] += w * (V[i] - My[i]) / D[i];
-            }
-          for (int i = 0; i < Y.MyLength(); ++i)
-            Y[0][i] = y[i];
+          const Kind kind = residual.system.preconditioned_residual();
+          const std::vector<double> y =
+            weighted_jacobi(to_std(X),
+                            state.diagonal,
+                            parameters.jacobi_weight,
+                            parameters.jacobi_sweeps,
+                            [&](const auto &z, auto &Mz) {
+                              difference(base_x, base_F, z, Mz, kind);
+                            });
+          copy_to(y, Y);
           return 0;
         }
 
@@ -457,6 +466,85 @@ namespace gmpm
                                           parameters.perturbation,
                                           parameters.characteristic_velocity,
                                           communicator);
+        }
+      };
+
+
+      /**
+       * The paper's multilevel V-cycle, Section 7.2, Eqs. (116)-(118): on
+       * the fine level the weighted Jacobi sweeps of JacobiPreconditioner,
+       * then the defect (117) E = V - M y with the finite difference (113),
+       * restricted to the coarse levels (CoarseLevels), where the same
+       * sweeps run with M^l of Eq. (118) down to the coarsest level; each
+       * level's correction is prolonged and added on the way up (the
+       * paper's defect-correction V-cycle; with 'Multilevel
+       * post-smoothing', followed by the same sweeps again on each level,
+       * a standard V-cycle). The fixed fine rows (nodes a wall holds) and
+       * the coarse unknowns at their nodes take no part in the coarse
+       * correction (CoarseLevels::hold()).
+       */
+      class MultilevelPreconditioner : public ProbedPreconditioner
+      {
+      public:
+        using ProbedPreconditioner::ProbedPreconditioner;
+
+        int
+        ApplyInverse(const Epetra_MultiVector &X,
+                     Epetra_MultiVector       &Y) const override
+        {
+          const std::vector<double>  V = to_std(X);
+          const std::vector<double> &D = state.diagonal;
+          const Kind kind = residual.system.preconditioned_residual();
+          const auto M    = [&](const auto &z, auto &Mz) {
+            difference(base_x, base_F, z, Mz, kind);
+          };
+          const VCycleSmoothing smoothing{parameters.jacobi_weight,
+                                          parameters.jacobi_sweeps,
+                                          parameters.multilevel_post_smoothing};
+          std::vector<double>   y =
+            weighted_jacobi(V, D, smoothing.weight, smoothing.sweeps, M);
+          if (state.coarse && state.coarse->n_levels() > 0)
+            {
+              std::vector<double> E, s;
+              M(y, E);
+              for (unsigned int i = 0; i < V.size(); ++i)
+                E[i] = state.fixed[i] ? 0. : V[i] - E[i]; // Eq. (117)
+              state.coarse->restrict_defect(1, E, s);
+              std::vector<double> correction(V.size(), 0.);
+              state.coarse->prolongate(
+                1, coarse_vcycle(*state.coarse, 1, s, smoothing), correction);
+              for (unsigned int i = 0; i < V.size(); ++i)
+                if (!state.fixed[i])
+                  y[i] += correction[i];
+              if (smoothing.post_smoothing)
+                weighted_jacobi_sweeps(
+                  V, D, smoothing.weight, smoothing.sweeps, M, y);
+            }
+          copy_to(y, Y);
+          return 0;
+        }
+
+      private:
+        bool
+        applies_residual() const override
+        {
+          return true;
+        }
+
+        void
+        build() override
+        {
+          state.diagonal = probe_diagonal(residual.system,
+                                          base_x,
+                                          base_F,
+                                          parameters.perturbation,
+                                          parameters.characteristic_velocity,
+                                          communicator,
+                                          &state.fixed);
+          state.coarse =
+            residual.system.coarse_levels(parameters.multigrid_levels);
+          if (state.coarse)
+            state.coarse->hold(state.fixed);
         }
       };
 
@@ -574,6 +662,10 @@ namespace gmpm
       if (parameters.preconditioner ==
           parameters::Preconditioner::weighted_jacobi)
         preconditioner = Teuchos::rcp(new JacobiPreconditioner(
+          map, *residual, parameters, communicator, *state.data));
+      else if (parameters.preconditioner ==
+               parameters::Preconditioner::multilevel)
+        preconditioner = Teuchos::rcp(new MultilevelPreconditioner(
           map, *residual, parameters, communicator, *state.data));
       else if (parameters.preconditioner != parameters::Preconditioner::none)
         preconditioner = Teuchos::rcp(new MultigridPreconditioner(

@@ -2,12 +2,20 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gmpm
 {
   namespace solvers
   {
+    std::unique_ptr<CoarseLevels>
+    NonlinearSystem::coarse_levels(const unsigned int)
+    {
+      return nullptr;
+    }
+
+
     double
     finite_difference_step(const std::vector<double> &x,
                            const std::vector<double> &r,
@@ -69,10 +77,11 @@ namespace gmpm
                    const std::vector<double> &F0,
                    const double               b,
                    const double               v_char,
-                   const MPI_Comm             communicator)
+                   const MPI_Comm             communicator,
+                   std::vector<bool>         *diagonal_only)
     {
       const unsigned int  n = system.n_local_unknowns();
-      std::vector<double> diagonal(n, 0.);
+      std::vector<double> diagonal(n, 0.), off_diagonal(n, 0.);
       for_each_probe(system,
                      x,
                      F0,
@@ -85,7 +94,17 @@ namespace gmpm
                        for (unsigned int i = 0; i < n; ++i)
                          if (system.colour(i) == c)
                            diagonal[i] = D[i];
+                         else
+                           off_diagonal[i] =
+                             std::max(off_diagonal[i], std::abs(D[i]));
                      });
+      if (diagonal_only)
+        {
+          diagonal_only->resize(n);
+          for (unsigned int i = 0; i < n; ++i)
+            (*diagonal_only)[i] =
+              off_diagonal[i] <= 1e-12 * std::abs(diagonal[i]);
+        }
       for (unsigned int i = 0; i < n; ++i)
         if (!(diagonal[i] > 0) || !std::isfinite(diagonal[i]))
           diagonal[i] = system.fallback_diagonal(i);

@@ -354,6 +354,32 @@ namespace gmpm
 
 
   template <int dim>
+  void
+  ParticleGridTransfer<dim>::for_each_point(
+    const Grains                              &grains,
+    const std::function<void(unsigned int,
+                             const std::array<unsigned int, dim> &,
+                             const Point<dim> &,
+                             const double *)> &f) const
+  {
+    // DoF 0 of a cell is the first component at its vertex 0, the lowest.
+    for (const PointCache &c : cache)
+      f(c.grain,
+        grains[c.grain]->dof_node_index(c.dofs[0]),
+        c.xi,
+        c.properties);
+  }
+
+
+  template <int dim>
+  const MaterialModel<dim> &
+  ParticleGridTransfer<dim>::material(const unsigned int grain) const
+  {
+    return *materials[grain_material[grain]];
+  }
+
+
+  template <int dim>
   typename ParticleGridTransfer<dim>::TransferEnergy
   ParticleGridTransfer<dim>::grid_to_particles(const double  dt,
                                                const double  theta,

@@ -104,6 +104,13 @@ namespace gmpm
                      const double             *difference,
                      std::vector<MatrixEntry> &entries) override;
 
+    /**
+     * CoarseParticleLevels from the committed points (their stress and
+     * volume at n), each grain's elasticity and theta dt.
+     */
+    std::unique_ptr<solvers::CoarseLevels>
+    coarse_levels(const unsigned int n_levels) override;
+
     /** The predictor v^theta = v^0 at the unknowns. */
     std::vector<double>
     initial_guess() const;

@@ -102,6 +102,14 @@ namespace gmpm
     double
     wave_speed() const;
 
+    /** Bulk modulus K (Pa) of the elasticity T. */
+    double
+    bulk_modulus() const;
+
+    /** Shear modulus mu (Pa) of the elasticity T. */
+    double
+    shear_modulus() const;
+
   protected:
     /** Bulk modulus K, shear modulus mu (Pa), density rho (kg/m^3). */
     const double K;

@@ -23,6 +23,12 @@ namespace gmpm
       /** Weighted Jacobi on the simplified residual, Section 7.1. */
       weighted_jacobi,
       /**
+       * The paper's matrix-free multilevel V-cycle, Section 7.2: weighted
+       * Jacobi on the fine level and on coarse levels built from coarse
+       * particles (CoarseParticleLevels).
+       */
+      multilevel,
+      /**
        * Smoothed-aggregation algebraic multigrid (Trilinos ML) on the
        * probed Jacobian of the simplified residual.
        */
@@ -92,7 +98,11 @@ namespace gmpm
       unsigned int           jacobi_sweeps;
       /** w in Eq. (112). */
       double jacobi_weight;
-      /** Most levels of the geometric multigrid, the fine one included. */
+      /** Whether the multilevel V-cycle smooths again after each coarse
+       *  correction. */
+      bool multilevel_post_smoothing;
+      /** Most levels of the geometric multigrid or of the multilevel
+       *  V-cycle, the fine one included. */
       unsigned int multigrid_levels;
       /** Steps between probings of the preconditioner. */
       unsigned int rebuild_interval;

@@ -1,9 +1,12 @@
 #ifndef gmpm_solvers_nonlinear_system_h
 #define gmpm_solvers_nonlinear_system_h
 
+#include <gmpm/solvers/coarse_levels.h>
+
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mpi.h>
 #include <vector>
 
@@ -148,6 +151,16 @@ namespace gmpm
       jacobian_entries(const unsigned int        c,
                        const double             *difference,
                        std::vector<MatrixEntry> &entries) = 0;
+
+      /**
+       * The coarse levels of the multilevel preconditioner (Section 7.2)
+       * at the committed state, at most @p n_levels levels counting the
+       * unknowns' own: self-contained, so they may outlive the system.
+       * None (null) by default: the V-cycle is then weighted Jacobi.
+       * Collective.
+       */
+      virtual std::unique_ptr<CoarseLevels>
+      coarse_levels(const unsigned int n_levels);
     };
 
 
@@ -188,7 +201,11 @@ namespace gmpm
      * by probing, Eq. (115): one residual evaluation per colour with the
      * unit vectors of that colour summed. @p F0 is F~ at
      * @p x, after a newton evaluation at @p x. Entries that come out
-     * non-positive or non-finite take fallback_diagonal(). Collective.
+     * non-positive or non-finite take fallback_diagonal(). If
+     * @p diagonal_only is given, it marks the rows whose entries in the
+     * other colours' columns are all below 1e-12 times the diagonal (nodes
+     * a wall holds, whose velocity F~ sets without the others).
+     * Collective.
      */
     std::vector<double>
     probe_diagonal(NonlinearSystem           &system,
@@ -196,7 +213,8 @@ namespace gmpm
                    const std::vector<double> &F0,
                    const double               b,
                    const double               v_char,
-                   const MPI_Comm             communicator);
+                   const MPI_Comm             communicator,
+                   std::vector<bool>         *diagonal_only = nullptr);
   } // namespace solvers
 } // namespace gmpm
 

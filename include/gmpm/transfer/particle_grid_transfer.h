@@ -10,6 +10,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -151,6 +152,25 @@ namespace gmpm
                       const double  theta,
                       const Grains &grains);
 
+
+    /**
+     * Call @p f(grain, cell, xi, properties) for every locally owned point
+     * located by the last locate(): @p cell is the lattice index of the
+     * lowest node of the point's cell (BackgroundGrid::node_index()),
+     * @p xi the point's position in it, in [0, 1]^dim, and @p properties
+     * its PointProperties.
+     */
+    void
+    for_each_point(
+      const Grains                              &grains,
+      const std::function<void(unsigned int,
+                               const std::array<unsigned int, dim> &,
+                               const Point<dim> &,
+                               const double *)> &f) const;
+
+    /** The material of grain @p grain. */
+    const MaterialModel<dim> &
+    material(const unsigned int grain) const;
 
   private:
     struct PointCache
