@@ -71,7 +71,8 @@ namespace gmpm
     const double                                           theta_dt,
     const unsigned int                                     n_levels,
     const MPI_Comm                                         communicator)
-    : theta_dt(theta_dt)
+    : elasticity(grain_elasticity)
+    , theta_dt(theta_dt)
     , communicator(communicator)
   {
     constexpr unsigned int n_sym =
@@ -166,7 +167,7 @@ namespace gmpm
         level.scale     = scale;
         level.spacing   = scale * spacing;
         level.particles = std::move(particles);
-        discretize(level, grain_elasticity);
+        discretize(level);
         levels.push_back(std::move(level));
         if (levels.size() + 1 >= n_levels || !coarsens(n_cells))
           break;
@@ -259,9 +260,7 @@ namespace gmpm
 
   template <int dim>
   void
-  CoarseParticleLevels<dim>::discretize(
-    Level                         &level,
-    const std::vector<Elasticity> &elasticity) const
+  CoarseParticleLevels<dim>::discretize(Level &level) const
   {
     // The nodes with mass, numbered in the order of (grain, node).
     using Node = std::pair<unsigned int, std::array<unsigned int, dim>>;
@@ -304,10 +303,8 @@ namespace gmpm
     // Lumped masses, Eq. (36), and the particles' unknowns.
     level.mass.assign(dim * n, 0.);
     level.particle_unknowns.resize(n_particles);
-    level.particle_elasticity.resize(n_particles);
     for (unsigned int p = 0; p < n_particles; ++p)
       {
-        level.particle_elasticity[p] = elasticity[level.particles[p].grain];
         for (unsigned int k = 0; k < n_nodes; ++k)
           {
             const auto found = node_number.find(particle_nodes[p][k]);
@@ -323,7 +320,8 @@ namespace gmpm
           }
       }
 
-    // The diagonal of M^l: with y = e_a at node k, grad y = e_a (x) g and
+    // The diagonal of M^l, Eq. (118): with y = e_a at node k, grad y = e_a
+    // (x) g and
     // (T : grad^s y + sigma tr grad y) g has the a-th component
     // (lambda + mu) g_a^2 + mu |g|^2 + g_a (sigma g)_a.
     level.diagonal = level.mass;
@@ -331,7 +329,7 @@ namespace gmpm
     for (unsigned int p = 0; p < n_particles; ++p)
       {
         const Particle   &particle = level.particles[p];
-        const Elasticity &T        = level.particle_elasticity[p];
+        const Elasticity &T        = elasticity[particle.grain];
         for (unsigned int k = 0; k < n_nodes; ++k)
           if (level.particle_unknowns[p][k] >= 0)
             {
@@ -490,7 +488,7 @@ namespace gmpm
                 grad_y[a] += y[unknowns[k] + a] * gradients[k];
         // Eq. (118) by the derivative of the trial stress (40) and
         // volume (39) at n + theta: T : grad^s y + sigma tr grad y.
-        const Elasticity             &T  = level.particle_elasticity[p];
+        const Elasticity             &T  = elasticity[level.particles[p].grain];
         const double                  tr = trace(grad_y);
         const SymmetricTensor<2, dim> stress =
           T.lambda * tr * unit_symmetric_tensor<dim>() +
@@ -541,9 +539,9 @@ namespace gmpm
         coarse[w.column[k]] += w.weight[k] * fine[r];
     if (l == 1)
       Utilities::MPI::sum(coarse, communicator, coarse);
+    // Mass weighted (Section 7.2): s_I = m_I sum_i w_Ii E_i / sum_i w_Ii m_i.
     for (unsigned int i = 0; i < coarse.size(); ++i)
-      coarse[i] *=
-        level.held.empty() || !level.held[i] ? level.restriction_scale[i] : 0.;
+      coarse[i] *= is_held(l, i) ? 0. : level.restriction_scale[i];
   }
 
 

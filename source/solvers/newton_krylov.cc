@@ -422,57 +422,8 @@ namespace gmpm
 
 
       /**
-       * Weighted Jacobi, Eq. (112), on the preconditioned residual F~
-       * (the simplified residual (114) unless contact coupling is chosen):
-       * y^s = y^s-1 + w D^-1 (V - M y^s-1) from y^0 = 0, with M y the
-       * finite difference (113) about the Newton iterate and D probed
-       * (115).
-       */
-      class JacobiPreconditioner : public ProbedPreconditioner
-      {
-      public:
-        using ProbedPreconditioner::ProbedPreconditioner;
-
-        int
-        ApplyInverse(const Epetra_MultiVector &X,
-                     Epetra_MultiVector       &Y) const override
-        {
-          const Kind kind = residual.system.preconditioned_residual();
-          const std::vector<double> y =
-            weighted_jacobi(to_std(X),
-                            state.diagonal,
-                            parameters.jacobi_weight,
-                            parameters.jacobi_sweeps,
-                            [&](const auto &z, auto &Mz) {
-                              difference(base_x, base_F, z, Mz, kind);
-                            });
-          copy_to(y, Y);
-          return 0;
-        }
-
-      private:
-        bool
-        applies_residual() const override
-        {
-          return parameters.jacobi_sweeps > 1;
-        }
-
-        void
-        build() override
-        {
-          state.diagonal = probe_diagonal(residual.system,
-                                          base_x,
-                                          base_F,
-                                          parameters.perturbation,
-                                          parameters.characteristic_velocity,
-                                          communicator);
-        }
-      };
-
-
-      /**
        * The paper's multilevel V-cycle, Section 7.2, Eqs. (116)-(118): on
-       * the fine level the weighted Jacobi sweeps of JacobiPreconditioner,
+       * the fine level weighted Jacobi sweeps (112) with the product (113),
        * then the defect (117) E = V - M y with the finite difference (113),
        * restricted to the coarse levels (CoarseLevels), where the same
        * sweeps run with M^l of Eq. (118) down to the coarsest level; each
@@ -481,7 +432,12 @@ namespace gmpm
        * post-smoothing', followed by the same sweeps again on each level,
        * a standard V-cycle). The fixed fine rows (nodes a wall holds) and
        * the coarse unknowns at their nodes take no part in the coarse
-       * correction (CoarseLevels::hold()).
+       * correction (CoarseLevels::hold()). Without coarse levels (Weighted
+       * Jacobi, or Multigrid levels = 1) this is weighted Jacobi, Eq.
+       * (112), on the preconditioned residual F~ (the simplified residual
+       * (114) unless contact coupling is chosen): y^s = y^s-1 + w D^-1 (V -
+       * M y^s-1) from y^0 = 0, with M y the finite difference (113) about
+       * the Newton iterate and D probed (115).
        */
       class MultilevelPreconditioner : public ProbedPreconditioner
       {
@@ -526,9 +482,16 @@ namespace gmpm
 
       private:
         bool
+        has_coarse_levels() const
+        {
+          return parameters.preconditioner ==
+                 parameters::Preconditioner::multilevel;
+        }
+
+        bool
         applies_residual() const override
         {
-          return true;
+          return parameters.jacobi_sweeps > 1 || has_coarse_levels();
         }
 
         void
@@ -541,8 +504,10 @@ namespace gmpm
                                           parameters.characteristic_velocity,
                                           communicator,
                                           &state.fixed);
-          state.coarse =
-            residual.system.coarse_levels(parameters.multigrid_levels);
+          state.coarse.reset();
+          if (has_coarse_levels())
+            state.coarse =
+              residual.system.coarse_levels(parameters.multigrid_levels);
           if (state.coarse)
             state.coarse->hold(state.fixed);
         }
@@ -660,11 +625,8 @@ namespace gmpm
         new JacobianOperator(map, *residual, parameters, communicator));
       Teuchos::RCP<ProbedPreconditioner> preconditioner;
       if (parameters.preconditioner ==
-          parameters::Preconditioner::weighted_jacobi)
-        preconditioner = Teuchos::rcp(new JacobiPreconditioner(
-          map, *residual, parameters, communicator, *state.data));
-      else if (parameters.preconditioner ==
-               parameters::Preconditioner::multilevel)
+            parameters::Preconditioner::weighted_jacobi ||
+          parameters.preconditioner == parameters::Preconditioner::multilevel)
         preconditioner = Teuchos::rcp(new MultilevelPreconditioner(
           map, *residual, parameters, communicator, *state.data));
       else if (parameters.preconditioner != parameters::Preconditioner::none)

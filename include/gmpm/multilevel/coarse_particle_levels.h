@@ -195,7 +195,6 @@ namespace gmpm
        *  the shape gradients (1/m). */
       std::vector<std::array<int, n_nodes>>            particle_unknowns;
       std::vector<std::array<Tensor<1, dim>, n_nodes>> particle_gradients;
-      std::vector<Elasticity>                          particle_elasticity;
       /** Prolongation from this level to the one below. */
       Weights to_finer;
       /** Per unknown: whether hold() holds it. */
@@ -205,7 +204,7 @@ namespace gmpm
     /** Fill the nodes, masses, shape caches and diagonal of @p level from
      *  its particles. */
     void
-    discretize(Level &level, const std::vector<Elasticity> &elasticity) const;
+    discretize(Level &level) const;
 
     /** The bilinear weights from @p coarse to the unknowns at @p nodes and
      *  @p components of the level below. */
@@ -216,8 +215,10 @@ namespace gmpm
                const std::vector<unsigned int> &components) const;
 
     std::array<bool, dim> periodic;
-    double                theta_dt;
-    MPI_Comm              communicator;
+    /** Per grain, its elasticity T. */
+    std::vector<Elasticity> elasticity;
+    double                  theta_dt;
+    MPI_Comm                communicator;
     /** levels[l - 1] is coarse level l. */
     std::vector<Level> levels;
   };
