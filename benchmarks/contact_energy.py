@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Energy lost in a glancing elastic collision (issue 11, item 4).
 
-    python3 benchmarks/contact_energy.py [cells ...]
+    python3 benchmarks/contact_energy.py [--shape-functions linear,uGIMP] [cells ...]
 
 Two elastic disks (E = 100 kPa, nu = 0.3, rho = 1000 kg/m^3, so c_P is
 about 12 m/s) of radii 0.15 m and 0.1 m approach at 1 m/s with an offset
@@ -15,10 +15,12 @@ where the grains' material is less than a cell apart) it prints the total
 energy after the disks have separated, relative to the start (the last
 row with no contact node and no wall node, before any wall contact),
 with the ledger's split of the loss: normal contact work, lumped mass,
-theta and leapfrog terms (relative to E0), and the wall time.
+theta and leapfrog terms (relative to E0), and the wall time; for each of
+--shape-functions ('Geometry/Shape functions', default linear).
 
 Runs build/gmpm (or $GMPM_BUILD_DIR/gmpm) in output/contact_energy/.
 """
+import argparse
 import os
 import subprocess
 import sys
@@ -36,6 +38,7 @@ SCENE = """
 subsection Geometry
   set Upper corner = 1, 1
   set Number of cells = {n}, {n}
+  set Shape functions = {shapes}
 end
 subsection Materials
   subsection Material 1
@@ -79,15 +82,15 @@ end
 """
 
 
-def run(n, integrator, weighting, detection):
-    name = "%s_%d_%s_%s" % (integrator, n, "vw" if weighting == "true" else "novw",
-                            detection.replace(" ", "_"))
+def run(n, integrator, weighting, detection, shapes):
+    name = "%s_%d_%s_%s_%s" % (integrator, n, "vw" if weighting == "true" else "novw",
+                               detection.replace(" ", "_"), shapes)
     directory = os.path.join(OUT, name)
     os.makedirs(OUT, exist_ok=True)
     prm = os.path.join(OUT, name + ".prm")
     with open(prm, "w") as f:
         f.write(SCENE.format(n=n, integrator=integrator, weighting=weighting,
-                             detection=detection, directory=directory))
+                             detection=detection, directory=directory, shapes=shapes))
     start = time.time()
     subprocess.run([GMPM, prm], check=True, stdout=subprocess.DEVNULL)
     seconds = time.time() - start
@@ -104,20 +107,25 @@ def run(n, integrator, weighting, detection):
 
 
 def main():
-    cells = [int(a) for a in sys.argv[1:]] or [40, 80, 160]
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--shape-functions", default="linear",
+                        help="comma-separated values of Geometry/Shape functions")
+    parser.add_argument("cells", type=int, nargs="*", default=[40, 80, 160])
+    args = parser.parse_args()
     print("glancing elastic collision: (E - E0)/E0 after separation; ledger terms / E0: "
           "normal work, lumped mass, theta, leapfrog; wall time")
-    for integrator in ("explicit", "implicit"):
-        for weighting in ("true", "false"):
-            for detection in ("shared node", "gap"):
-                for n in cells:
-                    name, result = run(n, integrator, weighting, detection)
-                    if result is None:
-                        print("  %-34s did not separate before a wall" % name)
-                        continue
-                    change, t, terms, seconds = result
-                    print("  %-34s %+7.2f %% at t = %.3f s   %+.3f %+.3f %+.3f %+.3f   %6.1f s"
-                          % (name, 100 * change, t, *terms, seconds), flush=True)
+    for shapes in args.shape_functions.split(","):
+        for integrator in ("explicit", "implicit"):
+            for weighting in ("true", "false"):
+                for detection in ("shared node", "gap"):
+                    for n in args.cells:
+                        name, result = run(n, integrator, weighting, detection, shapes)
+                        if result is None:
+                            print("  %-34s did not separate before a wall" % name)
+                            continue
+                        change, t, terms, seconds = result
+                        print("  %-34s %+7.2f %% at t = %.3f s   %+.3f %+.3f %+.3f %+.3f   %6.1f s"
+                              % (name, 100 * change, t, *terms, seconds), flush=True)
 
 
 if __name__ == "__main__":

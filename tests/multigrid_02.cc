@@ -36,82 +36,11 @@
 #include "tests.h"
 
 using gmpm::solvers::NonlinearSystem;
-using Coupling    = gmpm::parameters::PreconditionerCoupling;
-constexpr int dim = 2;
-
-/**
- * A two-grain scene @p text at dt = @p factor 0.25 dx / c of its stiffest
- * material; its residuals (per grain, contact) and probed Jacobians at the
- * predictor.
- */
-struct TwoGrains
-{
-  TwoGrains(const std::string &text, const double factor)
-  {
-    const std::string name = "multigrid_02.prm";
-    write_file(name, text);
-    scene =
-      std::make_unique<StepScene<dim>>(name,
-                                       StepScene<dim>::ContactFields::normals);
-    dt = factor * 0.25 * scene->grid.cell_size()[0] / scene->max_wave_speed();
-    for (const Coupling coupling : {Coupling::per_grain, Coupling::contact})
-      residual.push_back(std::make_unique<gmpm::ThetaResidual<dim>>(
-        scene->context, scene->grains, dt, 0.5, coupling));
-    x = residual[0]->initial_guess();
-    F.resize(x.size());
-    for (unsigned int c = 0; c < 2; ++c)
-      {
-        std::vector<double> F0(x.size());
-        residual[c]->residual(x.data(),
-                              F.data(),
-                              NonlinearSystem::Residual::newton);
-        residual[c]->residual(x.data(),
-                              F0.data(),
-                              residual[c]->preconditioned_residual());
-        jacobian.push_back(std::make_unique<gmpm::solvers::ProbedJacobian>(
-          *residual[c],
-          x,
-          F0,
-          scene->prm.implicit_solver.perturbation,
-          scene->prm.implicit_solver.characteristic_velocity,
-          MPI_COMM_WORLD));
-      }
-  }
-
-  /** J r of GMRES: the linearized Newton residual's difference quotient. */
-  std::vector<double>
-  matrix_free(const std::vector<double> &r)
-  {
-    const double eps = gmpm::solvers::finite_difference_step(
-      x,
-      r,
-      scene->prm.implicit_solver.perturbation,
-      scene->prm.implicit_solver.characteristic_velocity,
-      MPI_COMM_WORLD);
-    std::vector<double> shifted(x.size()), Fr(x.size()), Jr(x.size());
-    for (unsigned int i = 0; i < x.size(); ++i)
-      shifted[i] = x[i] + eps * r[i];
-    residual[1]->residual(shifted.data(),
-                          Fr.data(),
-                          NonlinearSystem::Residual::linearized);
-    for (unsigned int i = 0; i < x.size(); ++i)
-      Jr[i] = (Fr[i] - F[i]) / eps;
-    return Jr;
-  }
-
-  std::unique_ptr<StepScene<dim>>                             scene;
-  double                                                      dt = 0;
-  std::vector<std::unique_ptr<gmpm::ThetaResidual<dim>>>      residual;
-  std::vector<double>                                         x, F;
-  std::vector<std::unique_ptr<gmpm::solvers::ProbedJacobian>> jacobian;
-};
-
-
 int
 main(int argc, char **argv)
 {
   MPILogInit  log(argc, argv);
-  TwoGrains   scene(bonded_plate_scene(48), 100);
+  TwoGrains   scene("multigrid_02.prm", bonded_plate_scene(48), 100);
   const auto &per_grain = *scene.residual[0];
   const auto &coupled   = *scene.residual[1];
   deallog << "unknowns: "
@@ -158,7 +87,8 @@ main(int argc, char **argv)
 
   // Two blocks in contact both directly and across a periodic side, with
   // friction, at 10 dt_exp: the coupling through periodic images.
-  TwoGrains blocks(periodic_blocks_scene() + elastic_material("block", "10e6"),
+  TwoGrains                 blocks("multigrid_02.prm",
+                   periodic_blocks_scene() + elastic_material("block", "10e6"),
                    10);
   std::vector<double>       Jr, difference(blocks.x.size());
   const std::vector<double> q        = pseudo_random(*blocks.jacobian[0], 2);

@@ -2,7 +2,8 @@
 // names the parameter and its value: an unknown entry, a value outside its
 // pattern, unphysical material constants, a grain outside the domain, two
 // overlapping grains, zero points per cell, an end time <= 0, an unknown
-// material name, a grain too small to hold a point.
+// material name, a grain too small to hold a point, uGIMP shape functions
+// across periodic sides.
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -132,6 +133,14 @@ main(int argc, char **argv)
       with("set End time",
            "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
            "Preconditioner = geometric multigrid\n  set Multigrid levels = 1"));
+  run("uGIMP across periodic sides",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Boundary\n  set Left = "
+           "periodic\n  set Right = periodic\nend\nsubsection Geometry\n"
+           "  set Shape functions = uGIMP"));
+  run("unknown shape functions",
+      with("set Number of cells",
+           "  set Number of cells = 10, 10\n  set Shape functions = GIMP"));
   run("elastic plastic without yield stress",
       with("set Density",
            "    set Density = 2000\n    set Model = elastic plastic\n    set "

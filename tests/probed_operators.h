@@ -4,6 +4,7 @@
 // Checks on probed Jacobians and the preconditioners built on them, shared
 // by the multigrid tests.
 
+#include <gmpm/integrators/theta_residual.h>
 #include <gmpm/solvers/probed_jacobian.h>
 
 #include <deal.II/base/mpi.h>
@@ -13,7 +14,12 @@
 #include <Epetra_Operator.h>
 #include <Epetra_Vector.h>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
+
+#include "step_scene.h"
+#include "tests.h"
 
 /** The 2-norm of a distributed vector over MPI_COMM_WORLD. */
 inline double
@@ -66,5 +72,75 @@ convergence_factor(const gmpm::solvers::ProbedJacobian &A,
     }
   return std::pow(norm(r) / r0, 0.1);
 }
+
+
+/**
+ * A two-grain 2D scene @p text (written to the file @p name) at dt = @p factor 0.25 dx / c of its stiffest
+ * material; its residuals (per grain, contact) and probed Jacobians at the
+ * predictor.
+ */
+struct TwoGrains
+{
+  TwoGrains(const std::string &name,
+            const std::string &text,
+            const double       factor)
+  {
+    write_file(name, text);
+    scene =
+      std::make_unique<StepScene<2>>(name,
+                                     StepScene<2>::ContactFields::normals);
+    dt = factor * 0.25 * scene->grid.cell_size()[0] / scene->max_wave_speed();
+    using Coupling = gmpm::parameters::PreconditionerCoupling;
+    for (const Coupling coupling : {Coupling::per_grain, Coupling::contact})
+      residual.push_back(std::make_unique<gmpm::ThetaResidual<2>>(
+        scene->context, scene->grains, dt, 0.5, coupling));
+    x = residual[0]->initial_guess();
+    F.resize(x.size());
+    for (unsigned int c = 0; c < 2; ++c)
+      {
+        std::vector<double> F0(x.size());
+        residual[c]->residual(x.data(),
+                              F.data(),
+                              gmpm::solvers::NonlinearSystem::Residual::newton);
+        residual[c]->residual(x.data(),
+                              F0.data(),
+                              residual[c]->preconditioned_residual());
+        jacobian.push_back(std::make_unique<gmpm::solvers::ProbedJacobian>(
+          *residual[c],
+          x,
+          F0,
+          scene->prm.implicit_solver.perturbation,
+          scene->prm.implicit_solver.characteristic_velocity,
+          MPI_COMM_WORLD));
+      }
+  }
+
+  /** J r of GMRES: the linearized Newton residual's difference quotient. */
+  std::vector<double>
+  matrix_free(const std::vector<double> &r)
+  {
+    const double eps = gmpm::solvers::finite_difference_step(
+      x,
+      r,
+      scene->prm.implicit_solver.perturbation,
+      scene->prm.implicit_solver.characteristic_velocity,
+      MPI_COMM_WORLD);
+    std::vector<double> shifted(x.size()), Fr(x.size()), Jr(x.size());
+    for (unsigned int i = 0; i < x.size(); ++i)
+      shifted[i] = x[i] + eps * r[i];
+    residual[1]->residual(shifted.data(),
+                          Fr.data(),
+                          gmpm::solvers::NonlinearSystem::Residual::linearized);
+    for (unsigned int i = 0; i < x.size(); ++i)
+      Jr[i] = (Fr[i] - F[i]) / eps;
+    return Jr;
+  }
+
+  std::unique_ptr<StepScene<2>>                               scene;
+  double                                                      dt = 0;
+  std::vector<std::unique_ptr<gmpm::ThetaResidual<2>>>        residual;
+  std::vector<double>                                         x, F;
+  std::vector<std::unique_ptr<gmpm::solvers::ProbedJacobian>> jacobian;
+};
 
 #endif

@@ -18,6 +18,10 @@
 // them near the measured values so that a change is seen. (At tan(alpha)
 // = 0.2 the 8-cell disk, whose lowest row of points is a flat of 3.5
 // cells, does not tip at all with shared nodes: a / a_exact = 0.09.)
+// With uGIMP shape functions (Geometry/Shape functions) the disk slides
+// exactly too and rolls as with linear ones (gap, 8 cells: a / a_exact
+// 0.84, rolling ratio 1.00): the rolling resistance is the wall contact's,
+// not the cell crossings'.
 #include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -36,7 +40,8 @@ namespace
         const double       tan_alpha,
         const double       mu,
         const unsigned int cells_per_radius,
-        const std::string &detection)
+        const std::string &detection,
+        const std::string &shapes)
   {
     const double alpha = std::atan(tan_alpha);
     return R"(
@@ -45,6 +50,8 @@ subsection Geometry
   set Number of cells = )" +
            std::to_string(15 * cells_per_radius / 2) + ", " +
            std::to_string(5 * cells_per_radius / 2) + R"(
+  set Shape functions = )" +
+           shapes + R"(
 end
 )" + elastic_material("disk", "1e6") +
            R"(
@@ -91,6 +98,7 @@ main(int argc, char **argv)
     unsigned int cells;
     std::string  detection;
     double       min_a, min_rolling, max_rise;
+    std::string  shapes = "linear";
   };
   for (const Case &c :
        {Case{"explicit", 0.2, 0, 8, "shared node", 0.99, 0, 0.1},
@@ -101,15 +109,23 @@ main(int argc, char **argv)
         Case{"explicit", 0.2, 0, 8, "gap", 0.99, 0, 0.1},
         Case{"explicit", 0.5, 0.8, 8, "gap", 0.8, 0.95, 0.3},
         Case{"implicit", 0.5, 0.8, 8, "gap", 0.8, 0.95, 0.3},
-        Case{"implicit", 0.5, 0.8, 16, "gap", 0.89, 0.92, 0.4}})
+        Case{"implicit", 0.5, 0.8, 16, "gap", 0.89, 0.92, 0.4},
+        Case{"explicit", 0.2, 0, 8, "shared node", 0.99, 0, 0.1, "uGIMP"},
+        Case{"implicit", 0.5, 0.8, 8, "gap", 0.8, 0.95, 0.3, "uGIMP"}})
     {
       const std::string name = "rolling_disk_01_" + c.integrator + "_" +
                                (c.mu > 0 ? "friction_" : "frictionless_") +
                                std::to_string(c.cells) +
-                               (c.detection == "gap" ? "_gap" : "");
-      write_file(
-        name + ".prm",
-        scene(name, c.integrator, c.tan_alpha, c.mu, c.cells, c.detection));
+                               (c.detection == "gap" ? "_gap" : "") +
+                               (c.shapes == "uGIMP" ? "_ugimp" : "");
+      write_file(name + ".prm",
+                 scene(name,
+                       c.integrator,
+                       c.tan_alpha,
+                       c.mu,
+                       c.cells,
+                       c.detection,
+                       c.shapes));
       gmpm::parameters::RunParameters<dim> prm;
       prm.read(name + ".prm");
       gmpm::Simulator<dim> simulator(prm, MPI_COMM_WORLD);

@@ -3,7 +3,12 @@
 // round-off, and the grid kinetic energy does not exceed the particles'.
 // The contact fields: nodal point volumes sum to the particle volume, and
 // the nodal mass gradients (48) sum to zero (partition of unity).
-// Two grains (a disk and a box) with random particle velocities.
+// Two grains (a disk and a box) with random particle velocities; with
+// linear shape functions, then with uGIMP (Geometry/Shape functions), the
+// box reaching the right side of the domain and its points in the last
+// column of cells moved to within a third of their half-width of it, so
+// that their domains reach beyond the last node and the shape functions
+// left are renormalised.
 
 #include <gmpm/diagnostics/energy.h>
 #include <gmpm/fields/grain_field.h>
@@ -16,18 +21,21 @@
 
 #include "tests.h"
 
-int
-main(int argc, char **argv)
+void
+test(const std::string &shapes)
 {
-  MPILogInit    log(argc, argv);
   constexpr int dim   = 2;
   using PP            = gmpm::PointProperties<dim>;
   const MPI_Comm comm = MPI_COMM_WORLD;
+  const bool     gimp = shapes == "uGIMP";
 
-  write_file("transfer_01.prm", R"(
+  write_file("transfer_01.prm",
+             R"(
 subsection Geometry
   set Upper corner = 1, 1
   set Number of cells = 12, 10
+  set Shape functions = )" +
+               shapes + R"(
 end
 subsection Materials
   subsection Material 1
@@ -46,7 +54,8 @@ subsection Grains
   subsection Grain 2
     set Shape = box
     set Lower corner = 0.55, 0.2
-    set Upper corner = 0.93, 0.85
+    set Upper corner = )" +
+               std::string(gimp ? "1" : "0.93") + R"(, 0.85
     set Material = m
   end
 end
@@ -68,10 +77,21 @@ end
 
   // Random velocities, a function of the particle position only, so the
   // result is the same on any number of ranks.
+  const double h = prm.geometry.cell_size()[0];
   for (auto &particle : points.handler())
     {
-      const Point<dim> x = particle.get_location();
-      std::mt19937     rng(static_cast<unsigned int>(1e4 * x[0]) * 7919 +
+      Point<dim> x = particle.get_location();
+      if (gimp && x[0] > 1 - h)
+        {
+          // Half-width h / 6 with 3 points per cell: now h / 18 from the side.
+          x[0] = 1 - h / 18;
+          particle.set_location(x);
+        }
+      if (gimp)
+        particle.set_reference_location(
+          grid.mapping().transform_real_to_unit_cell(
+            particle.get_surrounding_cell(), x));
+      std::mt19937 rng(static_cast<unsigned int>(1e4 * x[0]) * 7919 +
                        static_cast<unsigned int>(1e4 * x[1]));
       std::uniform_real_distribution<double> uniform(-1., 1.);
       double *q = particle.get_properties().data();
@@ -106,6 +126,7 @@ end
 
   const gmpm::EnergyBalance<dim> e = gmpm::compute_energy_balance(
     points, grains, materials, prm.grain_material, comm);
+  deallog << shapes << " shape functions:" << std::endl;
   deallog << "points: " << e.n_points << std::endl;
   deallog << "grain DoFs: " << grains[0]->n_dofs() << ' ' << grains[1]->n_dofs()
           << std::endl;
@@ -133,4 +154,13 @@ end
   grid_mass = Utilities::MPI::sum(grid_mass, comm);
   deallog << "grid-wide nodal mass equals particle mass to 1e-14: "
           << check(std::abs(grid_mass - e.mass) < 1e-14 * e.mass) << std::endl;
+}
+
+
+int
+main(int argc, char **argv)
+{
+  MPILogInit log(argc, argv);
+  test("linear");
+  test("uGIMP");
 }

@@ -131,6 +131,45 @@ namespace gmpm
           colour[j * dim + c] = grid_nodes.node_colour(nodes[j]) * dim + c;
         }
 
+    node_box_dofs.clear();
+    node_box_size.fill(0);
+    if (grid.shape_functions() == parameters::ShapeFunctions::uniform_gimp &&
+        !nodes.empty())
+      {
+        std::array<int, dim> upper;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            node_box_lower[d] = std::numeric_limits<int>::max();
+            upper[d]          = std::numeric_limits<int>::min();
+          }
+        for (const unsigned int node : nodes)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const int i       = grid_nodes.node_index(node)[d];
+              node_box_lower[d] = std::min(node_box_lower[d], i);
+              upper[d]          = std::max(upper[d], i);
+            }
+        std::size_t n = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            node_box_size[d] = upper[d] - node_box_lower[d] + 1;
+            n *= node_box_size[d];
+          }
+        node_box_dofs.assign(n, invalid);
+        for (unsigned int j = 0; j < nodes.size(); ++j)
+          {
+            std::size_t entry = 0, stride = 1;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                entry +=
+                  (grid_nodes.node_index(nodes[j])[d] - node_box_lower[d]) *
+                  stride;
+                stride *= node_box_size[d];
+              }
+            node_box_dofs[entry] = j * dim;
+          }
+      }
+
     footprint_cells.clear();
     cell_dof_table.clear();
     for (const unsigned int cell : cells)

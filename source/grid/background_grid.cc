@@ -20,6 +20,8 @@ namespace gmpm
     , upper(geometry.upper_corner)
     , periodic(periodic)
     , n_cells(geometry.n_cells)
+    , shapes(geometry.shape_functions)
+    , colour_spacing(shapes == parameters::ShapeFunctions::linear ? 3 : 5)
   {
     unsigned int n_refinements = 0;
     while (true)
@@ -225,9 +227,18 @@ namespace gmpm
   unsigned int
   BackgroundGrid<dim>::n_node_colours(const unsigned int d) const
   {
-    // Periodic: the colours i % 3 repeat along the cycle only if 3 divides
-    // it; one or two nodes before the wrap take colours of their own.
-    return periodic[d] ? 3 + n_cells[d] % 3 : 3;
+    // Periodic: the colours i % s repeat along the cycle only if s divides
+    // it; the r = n % s nodes before the wrap take colours of their own.
+    const unsigned int s = colour_spacing;
+    return periodic[d] ? s + n_cells[d] % s : s;
+  }
+
+
+  template <int dim>
+  parameters::ShapeFunctions
+  BackgroundGrid<dim>::shape_functions() const
+  {
+    return shapes;
   }
 
 
@@ -274,12 +285,13 @@ namespace gmpm
     for (unsigned int d = 0; d < dim; ++d)
       {
         const unsigned int i = index[d];
-        // Across a periodic side node n - 1 neighbours node 0: with n = 3k
-        // + r, the last r nodes take colours 3, ..., 2 + r, so that nodes
-        // of one colour stay three apart around the cycle.
-        const unsigned int r = n_node_colours(d) - 3;
+        // Across a periodic side node n - 1 neighbours node 0: with n = sk
+        // + r, the last r nodes take colours s, ..., s - 1 + r, so that
+        // nodes of one colour stay s apart around the cycle.
+        const unsigned int s = colour_spacing;
+        const unsigned int r = n_node_colours(d) - s;
         const unsigned int c =
-          (r > 0 && i + r >= n_cells[d]) ? 3 + (i + r - n_cells[d]) : i % 3;
+          (r > 0 && i + r >= n_cells[d]) ? s + (i + r - n_cells[d]) : i % s;
         colour += c * stride;
         stride *= n_node_colours(d);
       }

@@ -266,7 +266,7 @@ namespace gmpm
       }
     unknown_index.resize(grains.size());
     unknown_colour.resize(grains.size());
-    cell_dofs.resize(grains.size());
+    point_stencils.resize(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
         grains[g]->distribute(index[g]);
@@ -281,9 +281,7 @@ namespace gmpm
             unknown_index[g][i]  = std::int64_t(index[g].local_element(i)) - 1;
             unknown_colour[g][i] = int(colour[g].local_element(i)) - 1;
           }
-        cell_dofs[g].clear();
-        for (const unsigned int cell : grains[g]->owned_cells())
-          cell_dofs[g].push_back(grains[g]->cell_dofs(cell));
+        point_stencils[g] = context.transfer.point_stencils(grains, g);
       }
   }
 
@@ -307,8 +305,8 @@ namespace gmpm
         grains[g]->distribute(column[g]);
         done[g].assign(unknown_index[g].size(), false);
       }
-    // A row has one column of colour c: the cells around its node find
-    // it once each, so a row is done after the first.
+    // A row has one column of colour c: the point stencils around its
+    // node find it once each, so a row is done after the first.
     const auto add = [&](const unsigned int row_grain,
                          const unsigned int row_dof,
                          const std::int64_t col) {
@@ -318,12 +316,12 @@ namespace gmpm
       entries.push_back({row, col, column[row_grain].local_element(row_dof)});
       done[row_grain][row_dof] = true;
     };
-    constexpr unsigned int dofs_per_cell = GrainField<dim>::dofs_per_cell;
+    const unsigned int n_dofs = context.transfer.dofs_per_point();
     for (unsigned int g = 0; g < grains.size(); ++g)
-      for (const unsigned int *dofs : cell_dofs[g])
-        for (unsigned int l = 0; l < dofs_per_cell; ++l)
+      for (const unsigned int *dofs : point_stencils[g])
+        for (unsigned int l = 0; l < n_dofs; ++l)
           if (unknown_colour[g][dofs[l]] == int(c))
-            for (unsigned int k = 0; k < dofs_per_cell; ++k)
+            for (unsigned int k = 0; k < n_dofs; ++k)
               {
                 const std::int64_t col = unknown_index[g][dofs[l]];
                 add(g, dofs[k], col);

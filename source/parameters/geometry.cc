@@ -26,6 +26,20 @@ namespace gmpm
           vector_text<dim>("16"),
           Patterns::List(Patterns::Integer(1), dim, dim, ","),
           "Number of uniform Q1 cells in each coordinate direction.");
+        prm.declare_entry(
+          "Shape functions",
+          "linear",
+          Patterns::Selection("linear|uGIMP"),
+          "linear: the Q1 functions of the cells, Eq. (14), the paper's; "
+          "a point's force jumps to other nodes when it crosses a cell face. "
+          "uGIMP: uniform generalized interpolation (Bardenhagen and Kober "
+          "2004), the linear functions averaged over a square (cube) of "
+          "the point's seeding size h / k ('Grains/Points per cell' k) "
+          "around it: continuous gradients, no jump at a face, 3 nodes per "
+          "direction per point (about twice the work per point, a wider "
+          "footprint and contact zone, and for the implicit solver 25 "
+          "instead of 9 probing colours per component in 2D, 125 instead "
+          "of 27 in 3D). Not with periodic sides.");
       }
       prm.leave_subsection();
     }
@@ -39,6 +53,9 @@ namespace gmpm
       {
         lower_corner                 = get_point<dim>(prm, "Lower corner");
         upper_corner                 = get_point<dim>(prm, "Upper corner");
+        shape_functions              = prm.get("Shape functions") == "uGIMP" ?
+                                         ShapeFunctions::uniform_gimp :
+                                         ShapeFunctions::linear;
         const std::vector<int> cells = Utilities::string_to_int(
           Utilities::split_string_list(prm.get("Number of cells"), ','));
         for (unsigned int d = 0; d < dim; ++d)

@@ -146,9 +146,16 @@ namespace gmpm
             volume *= box.second[d] - box.first[d];
           points += std::ceil(volume / cell_volume) * per_cell;
         }
-      const double scale       = dim == 2 ? 1 : 2;
-      const double cell_bytes  = scale * 1600 * cells;
-      const double point_bytes = scale * 800 * points;
+      const double scale      = dim == 2 ? 1 : 2;
+      const double cell_bytes = scale * 1600 * cells;
+      // uGIMP caches 3^dim instead of 2^dim shape values and gradients per
+      // point, and the point's own DoFs.
+      const double gimp_bytes =
+        geometry.shape_functions == ShapeFunctions::uniform_gimp ?
+          (std::pow(3., dim) - std::pow(2., dim)) * 8 * (1 + dim) +
+            std::pow(3., dim) * dim * 4 :
+          0;
+      const double point_bytes = (scale * 800 + gimp_bytes) * points;
       const double bytes =
         cell_bytes + point_bytes + 16. * stress_diagnostics.histogram_bins;
       const double limit =
@@ -201,6 +208,14 @@ namespace gmpm
         geometry.upper_corner - geometry.lower_corner;
       const std::vector<Tensor<1, dim>> shifts =
         periodic_shifts<dim>(lengths, periodic);
+      for (unsigned int d = 0; d < dim; ++d)
+        require(!periodic[d] ||
+                  geometry.shape_functions != ShapeFunctions::uniform_gimp,
+                "Geometry/Shape functions",
+                "uGIMP",
+                "is not implemented across periodic sides ('Boundary/" +
+                  Boundary<dim>::side_name(2 * d) +
+                  "' is periodic); use linear shape functions.");
       grain_material.resize(grains.grains.size());
       for (unsigned int g = 0; g < grains.grains.size(); ++g)
         {

@@ -53,7 +53,8 @@ namespace gmpm
                points,
                materials,
                parameters.grain_material,
-               parameters.boundary.wall_sides())
+               parameters.boundary.wall_sides(),
+               parameters.grains.points_per_cell)
     , prescribed_motion(parameters.grains)
     , contact(parameters.grains.grains.size() > 1 ?
                 std::make_unique<GrainContact<dim>>(grid_nodes,

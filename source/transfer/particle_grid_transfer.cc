@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -21,7 +22,8 @@ namespace gmpm
     MaterialPoints<dim>                                    &points,
     const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
     const std::vector<unsigned int>                        &grain_material,
-    const std::array<bool, 2 * dim>                        &wall_sides)
+    const std::array<bool, 2 * dim>                        &wall_sides,
+    const unsigned int                                      points_per_cell)
     : grid(grid)
     , grid_nodes(grid_nodes)
     , points(points)
@@ -29,6 +31,8 @@ namespace gmpm
     , grain_material(grain_material)
     , wall_sides(wall_sides)
     , shape(FE_Q<dim>(1))
+    , gimp(grid.shape_functions() == parameters::ShapeFunctions::uniform_gimp)
+    , gimp_shape(0.5 / points_per_cell)
   {}
 
 
@@ -36,6 +40,11 @@ namespace gmpm
   void
   ParticleGridTransfer<dim>::locate(Grains &grains)
   {
+    if (gimp)
+      {
+        locate_gimp(grains);
+        return;
+      }
     using PP = PointProperties<dim>;
     Tensor<1, dim> inverse_h;
     for (unsigned int d = 0; d < dim; ++d)
@@ -48,12 +57,12 @@ namespace gmpm
     for (auto particle = handler.begin(); particle != handler.end();
          ++particle, ++j)
       {
-        PointCache &c = cache[j];
-        c.properties  = particle->get_properties().data();
-        c.grain       = static_cast<unsigned int>(c.properties[PP::grain]);
-        c.cell        = particle->get_surrounding_cell()->active_cell_index();
-        c.xi          = particle->get_reference_location();
-        c.on_face     = false;
+        LinearCache &c = cache[j];
+        c.properties   = particle->get_properties().data();
+        c.grain        = static_cast<unsigned int>(c.properties[PP::grain]);
+        c.cell         = particle->get_surrounding_cell()->active_cell_index();
+        c.xi           = particle->get_reference_location();
+        c.on_face      = false;
         for (unsigned int d = 0; d < dim; ++d)
           c.on_face = c.on_face || c.xi[d] == 0. || c.xi[d] == 1.;
         Q1Shape<dim>::evaluate(c.xi, c.shape_value, c.shape_grad);
@@ -72,6 +81,21 @@ namespace gmpm
           rebuild[c.grain] = true;
       }
 
+    if (rebuild_flagged_footprints(cache, grains, rebuild))
+      for (LinearCache &c : cache)
+        if (rebuild[c.grain])
+          c.dofs = grains[c.grain]->cell_dofs(c.cell);
+  }
+
+
+  template <int dim>
+  template <class Cache>
+  bool
+  ParticleGridTransfer<dim>::rebuild_flagged_footprints(
+    const std::vector<Cache> &cache,
+    Grains                   &grains,
+    std::vector<bool>        &rebuild) const
+  {
     // Every rank rebuilds the same grains (the DoF distribution is
     // collective).
     std::vector<unsigned int> flags(rebuild.begin(), rebuild.end());
@@ -82,17 +106,202 @@ namespace gmpm
         rebuild[g] = flags[g] != 0;
         any        = any || rebuild[g];
       }
-    if (any)
+    if (!any)
+      return false;
+    std::vector<std::vector<unsigned int>> occupied(grains.size());
+    for (const Cache &c : cache)
+      if (rebuild[c.grain])
+        occupied[c.grain].push_back(c.cell);
+    rebuild_footprints(grid, grid_nodes, grains, rebuild, occupied);
+    return true;
+  }
+
+
+  template <int dim>
+  void
+  ParticleGridTransfer<dim>::gimp_block(const GimpCache &c,
+                                        const Grains    &grains,
+                                        GimpBlock       &block) const
+  {
+    block.cell                       = c.cell;
+    block.grain                      = c.grain;
+    block.complete                   = true;
+    const GrainField<dim> &grain     = *grains[c.grain];
+    const unsigned int    *cell_dofs = grain.cell_dofs(c.cell);
+    if (cell_dofs == nullptr)
       {
-        std::vector<std::vector<unsigned int>> occupied(grains.size());
-        for (const PointCache &c : cache)
-          if (rebuild[c.grain])
-            occupied[c.grain].push_back(c.cell);
-        rebuild_footprints(grid, grid_nodes, grains, rebuild, occupied);
-        for (PointCache &c : cache)
-          if (rebuild[c.grain])
-            c.dofs = grains[c.grain]->cell_dofs(c.cell);
+        block.complete = false;
+        return;
       }
+    const std::array<unsigned int, dim> &lowest =
+      grain.dof_node_index(cell_dofs[0]);
+    for (unsigned int b = 0; b < GimpBlock::n; ++b)
+      {
+        std::array<int, dim> index;
+        bool                 inside = true;
+        for (unsigned int d = 0, q = b; d < dim; ++d, q /= 4)
+          {
+            index[d] = int(lowest[d]) + int(q % 4) - 1;
+            inside =
+              inside && index[d] >= 0 && index[d] <= int(grid.n_cells_along(d));
+          }
+        block.first_dof[b] =
+          inside ? grain.node_dof(index) : numbers::invalid_unsigned_int;
+        block.complete =
+          block.complete &&
+          (!inside || block.first_dof[b] != numbers::invalid_unsigned_int);
+      }
+  }
+
+
+  template <int dim>
+  void
+  ParticleGridTransfer<dim>::gimp_stencil(GimpCache       &c,
+                                          const GimpBlock &block,
+                                          unsigned int    *dofs) const
+  {
+    constexpr unsigned int n = GimpCache::n_point_nodes;
+    // Block entry of the point's first node, offsets first + 1 in 0..3.
+    unsigned int origin = 0;
+    for (unsigned int d = 0, stride = 1; d < dim; ++d, stride *= 4)
+      origin += (c.first[d] + 1) * stride;
+    const unsigned int lowest = block.first_dof[1 + (dim == 2 ? 4 : 4 + 16)];
+    double             kept   = 0;
+    Tensor<1, dim>     orphaned;
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        unsigned int entry = origin;
+        for (unsigned int d = 0, q = k, stride = 1; d < dim;
+             ++d, q /= 3, stride *= 4)
+          entry += (q % 3) * stride;
+        const unsigned int first = block.first_dof[entry];
+        if (first == numbers::invalid_unsigned_int)
+          {
+            // Outside the domain: the node does not exist.
+            orphaned += c.shape_grad[k];
+            c.shape_value[k] = 0;
+            c.shape_grad[k]  = 0;
+            for (unsigned int d = 0; d < dim; ++d)
+              dofs[k * dim + d] = lowest + d;
+          }
+        else
+          {
+            kept += c.shape_value[k];
+            for (unsigned int d = 0; d < dim; ++d)
+              dofs[k * dim + d] = first + d;
+          }
+      }
+    if (kept < 1.)
+      // S_k / T and its gradient (grad S_k - (S_k / T) grad T) / T, with
+      // grad T = -orphaned.
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          c.shape_value[k] /= kept;
+          c.shape_grad[k] =
+            (c.shape_grad[k] + c.shape_value[k] * orphaned) / kept;
+        }
+  }
+
+
+  template <int dim>
+  void
+  ParticleGridTransfer<dim>::locate_gimp(Grains &grains)
+  {
+    using PP                 = PointProperties<dim>;
+    constexpr unsigned int n = GimpCache::n_point_nodes;
+    Tensor<1, dim>         inverse_h;
+    for (unsigned int d = 0; d < dim; ++d)
+      inverse_h[d] = 1. / grid.cell_size()[d];
+    auto &handler = points.handler();
+
+    // Values and gradients (20) (the renormalisation of gimp_stencil()
+    // changes them).
+    const auto evaluate = [&](GimpCache &c) {
+      gimp_shape.evaluate(c.xi, c.first, c.shape_value, c.shape_grad);
+      for (unsigned int k = 0; k < n; ++k)
+        for (unsigned int d = 0; d < dim; ++d)
+          c.shape_grad[k][d] *= inverse_h[d];
+    };
+    gimp_cache.resize(handler.n_locally_owned_particles());
+    gimp_dofs.resize(gimp_cache.size() * n * dim);
+    std::vector<bool> rebuild(grains.size(), false);
+    GimpBlock         block;
+    unsigned int      j = 0;
+    for (auto particle = handler.begin(); particle != handler.end();
+         ++particle, ++j)
+      {
+        GimpCache &c = gimp_cache[j];
+        c.properties = particle->get_properties().data();
+        c.grain      = static_cast<unsigned int>(c.properties[PP::grain]);
+        c.cell       = particle->get_surrounding_cell()->active_cell_index();
+        c.xi         = particle->get_reference_location();
+        c.on_face    = false;
+        c.dofs       = gimp_dofs.data() + std::size_t(j) * n * dim;
+        evaluate(c);
+        // Points of a cell come one after the other: one block per cell
+        // and grain.
+        if (c.cell != block.cell || c.grain != block.grain)
+          gimp_block(c, grains, block);
+        if (block.complete)
+          gimp_stencil(c, block, gimp_dofs.data() + std::size_t(j) * n * dim);
+        else
+          rebuild[c.grain] = true;
+      }
+
+    if (!rebuild_flagged_footprints(gimp_cache, grains, rebuild))
+      return;
+    // The footprint holds the nodes of the cells around every occupied
+    // cell, so every point's nodes are found now.
+    block.cell = numbers::invalid_unsigned_int;
+    j          = 0;
+    for (auto particle = handler.begin(); particle != handler.end();
+         ++particle, ++j)
+      {
+        GimpCache &c = gimp_cache[j];
+        if (!rebuild[c.grain])
+          continue;
+        evaluate(c);
+        if (c.cell != block.cell || c.grain != block.grain)
+          gimp_block(c, grains, block);
+        AssertThrow(block.complete, ExcInternalError());
+        gimp_stencil(c, block, gimp_dofs.data() + std::size_t(j) * n * dim);
+      }
+  }
+
+
+  template <int dim>
+  std::vector<const unsigned int *>
+  ParticleGridTransfer<dim>::point_stencils(const Grains      &grains,
+                                            const unsigned int grain) const
+  {
+    std::vector<const unsigned int *> stencils;
+    if (!gimp)
+      {
+        for (const unsigned int cell : grains[grain]->owned_cells())
+          stencils.push_back(grains[grain]->cell_dofs(cell));
+        return stencils;
+      }
+    // Points of one cell in one half of it in every direction have the
+    // same nodes.
+    std::set<std::pair<unsigned int, unsigned int>> seen;
+    for (const GimpCache &c : gimp_cache)
+      if (c.grain == grain)
+        {
+          unsigned int half = 0;
+          for (unsigned int d = 0; d < dim; ++d)
+            half |= (c.first[d] + 1) << d;
+          if (seen.emplace(c.cell, half).second)
+            stencils.push_back(c.dofs);
+        }
+    return stencils;
+  }
+
+
+  template <int dim>
+  unsigned int
+  ParticleGridTransfer<dim>::dofs_per_point() const
+  {
+    return (gimp ? GimpCache::n_point_nodes : n_nodes) * dim;
   }
 
 
@@ -112,23 +321,25 @@ namespace gmpm
         momentum[g] = grains[g]->momentum().begin();
       }
 
-    for (const PointCache &c : cache)
-      {
-        const double  m_p = c.properties[PP::mass];
-        const double *v_p = c.properties + PP::velocity;
-        double       *m   = mass[c.grain];
-        double       *p   = momentum[c.grain];
-        for (unsigned int k = 0; k < n_nodes; ++k)
-          {
-            const double w = m_p * c.shape_value[k];
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                const unsigned int i = c.dofs[k * dim + d];
-                m[i] += w;
-                p[i] += w * v_p[d];
-              }
-          }
-      }
+    visit_cache([&](const auto &cache) {
+      for (const auto &c : cache)
+        {
+          const double  m_p = c.properties[PP::mass];
+          const double *v_p = c.properties + PP::velocity;
+          double       *m   = mass[c.grain];
+          double       *p   = momentum[c.grain];
+          for (unsigned int k = 0; k < c.n_point_nodes; ++k)
+            {
+              const double w = m_p * c.shape_value[k];
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  const unsigned int i = c.dofs[k * dim + d];
+                  m[i] += w;
+                  p[i] += w * v_p[d];
+                }
+            }
+        }
+    });
 
     const bool offsets = contact_fields == ContactFields::normals_and_offsets;
     if (contact_fields != ContactFields::none)
@@ -142,25 +353,28 @@ namespace gmpm
             offset[g]   = grains[g]->mass_offset().begin();
           }
         const Tensor<1, dim> h = grid.cell_size();
-        for (const PointCache &c : cache)
-          {
-            const double m_p  = c.properties[PP::mass];
-            const double V_p  = c.properties[PP::volume];
-            double      *grad = gradient[c.grain];
-            double      *vol  = volume[c.grain];
-            double      *off  = offset[c.grain];
-            for (unsigned int k = 0; k < n_nodes; ++k)
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  const unsigned int i = c.dofs[k * dim + d];
-                  grad[i] += m_p * c.shape_grad[k][d]; // Eq. (48)
-                  vol[i] += V_p * c.shape_value[k];    // Eq. (55)
-                  // x_p - x_k from the cell, so periodic sides need no care.
-                  if (offsets)
-                    off[i] += m_p * c.shape_value[k] *
-                              (c.xi[d] - double((k >> d) & 1)) * h[d];
-                }
-          }
+        visit_cache([&](const auto &cache) {
+          for (const auto &c : cache)
+            {
+              const double m_p  = c.properties[PP::mass];
+              const double V_p  = c.properties[PP::volume];
+              double      *grad = gradient[c.grain];
+              double      *vol  = volume[c.grain];
+              double      *off  = offset[c.grain];
+              for (unsigned int k = 0; k < c.n_point_nodes; ++k)
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    const unsigned int i = c.dofs[k * dim + d];
+                    grad[i] += m_p * c.shape_grad[k][d]; // Eq. (48)
+                    vol[i] += V_p * c.shape_value[k];    // Eq. (55)
+                    // x_p - x_k from the cell, so periodic sides need no
+                    // care.
+                    if (offsets)
+                      off[i] += m_p * c.shape_value[k] *
+                                (c.xi[d] - node_offset(c, k, d)) * h[d];
+                  }
+            }
+        });
       }
 
     for (auto &grain : grains)
@@ -194,15 +408,17 @@ namespace gmpm
 
     double         max_rate_square = 0;
     Tensor<1, dim> adjusted[n_nodes];
-    for (const PointCache &c : cache)
-      {
-        const SymmetricTensor<2, dim> rate =
-          strain_rate(c,
-                      point_gradients(c, mass[c.grain], adjusted),
-                      velocity[c.grain]); // Eq. (19)
-        // Eq. (120): (1/4)(grad v + grad v^T) : (grad v + grad v^T).
-        max_rate_square = std::max(max_rate_square, rate * rate);
-      }
+    visit_cache([&](const auto &cache) {
+      for (const auto &c : cache)
+        {
+          const SymmetricTensor<2, dim> rate =
+            strain_rate(c,
+                        point_gradients(c, mass[c.grain], adjusted),
+                        velocity[c.grain]); // Eq. (19)
+          // Eq. (120): (1/4)(grad v + grad v^T) : (grad v + grad v^T).
+          max_rate_square = std::max(max_rate_square, rate * rate);
+        }
+    });
     return std::sqrt(
       Utilities::MPI::max(max_rate_square,
                           grid.triangulation().get_communicator()));
@@ -215,9 +431,12 @@ namespace gmpm
   {
     using PP                = PointProperties<dim>;
     double max_speed_square = 0;
-    for (const PointCache &c : cache)
-      max_speed_square = std::max(max_speed_square,
-                                  PP::get_velocity(c.properties).norm_square());
+    visit_cache([&](const auto &cache) {
+      for (const auto &c : cache)
+        max_speed_square =
+          std::max(max_speed_square,
+                   PP::get_velocity(c.properties).norm_square());
+    });
     return std::sqrt(
       Utilities::MPI::max(max_speed_square,
                           grid.triangulation().get_communicator()));
@@ -265,80 +484,83 @@ namespace gmpm
     std::vector<double> new_state(max_state);
     std::string         failure;
     Tensor<1, dim>      adjusted[n_nodes];
-    for (PointCache &c : cache)
-      {
-        double               *q = c.properties;
-        const Tensor<1, dim> *grad =
-          point_gradients(c, mass[c.grain], adjusted);
-        const SymmetricTensor<2, dim> de =
-          dt * strain_rate(c, grad, velocity[c.grain]); // Eqs. (38), (46)
-        const double V0       = q[PP::volume];
-        const double V1       = V0 * (1. + trace(de)); // (39)
-        work.min_volume_ratio = std::min(work.min_volume_ratio, 1. + trace(de));
-        const SymmetricTensor<2, dim> sigma0 = PP::get_tensor(q, PP::stress);
-        const ArrayView<double> state1(new_state.data(), n_state[c.grain]);
-        const StressUpdate<dim> update =
-          material[c.grain]->update(sigma0,
-                                    PP::get_state(q, n_state[c.grain]),
-                                    de,
-                                    dt,
-                                    theta,
-                                    state1); // (40)
-        const SymmetricTensor<2, dim> &sigma1  = update.stress;
-        const bool                     centred = theta < 1;
-        const double V = centred ? theta * V1 + (1 - theta) * V0 : V1;
-        const SymmetricTensor<2, dim> sigma =
-          centred ? theta * sigma1 + (1 - theta) * sigma0 : sigma1;
-        if (commit && !(V1 > 0) && failure.empty())
-          {
-            std::ostringstream message;
-            message << "A material point of grain " << c.grain + 1
-                    << " was compressed to the volume " << V1 << " (V/V0 = "
-                    << V1 * material[c.grain]->density() / q[PP::mass]
-                    << ") by a strain increment of trace " << trace(de)
-                    << " in a step of " << dt
-                    << " s (Eq. (39)): the material is compressed far beyond "
-                       "the range of the small-strain model. Lower the "
-                       "impact speed or 'Time integration/Maximum strain "
-                       "increment', or refine the grid.";
-            failure = message.str();
-          }
-        if (commit)
-          {
-            const MaterialModel<dim> &model = *material[c.grain];
-            work.strain_energy_change -=
-              V0 *
-              model.strain_energy_density(PP::get_tensor(q, PP::strain),
-                                          sigma0,
-                                          PP::get_state(q, n_state[c.grain]));
-            q[PP::volume] = V1;
-            PP::set_tensor(q, PP::stress, sigma1);
-            PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
-            std::copy(state1.begin(), state1.end(), q + PP::state);
-            work.strain_energy_change +=
-              V1 *
-              model.strain_energy_density(PP::get_tensor(q, PP::strain),
-                                          sigma1,
-                                          PP::get_state(q, n_state[c.grain]));
-            work.elastic_stress_work += V * update.elastic_stress_work;
-            work.plastic_dissipation += V * update.plastic_work;
-          }
+    visit_cache([&](const auto &cache) {
+      for (const auto &c : cache)
+        {
+          double               *q = c.properties;
+          const Tensor<1, dim> *grad =
+            point_gradients(c, mass[c.grain], adjusted);
+          const SymmetricTensor<2, dim> de =
+            dt * strain_rate(c, grad, velocity[c.grain]); // Eqs. (38), (46)
+          const double V0 = q[PP::volume];
+          const double V1 = V0 * (1. + trace(de)); // (39)
+          work.min_volume_ratio =
+            std::min(work.min_volume_ratio, 1. + trace(de));
+          const SymmetricTensor<2, dim> sigma0 = PP::get_tensor(q, PP::stress);
+          const ArrayView<double> state1(new_state.data(), n_state[c.grain]);
+          const StressUpdate<dim> update =
+            material[c.grain]->update(sigma0,
+                                      PP::get_state(q, n_state[c.grain]),
+                                      de,
+                                      dt,
+                                      theta,
+                                      state1); // (40)
+          const SymmetricTensor<2, dim> &sigma1  = update.stress;
+          const bool                     centred = theta < 1;
+          const double V = centred ? theta * V1 + (1 - theta) * V0 : V1;
+          const SymmetricTensor<2, dim> sigma =
+            centred ? theta * sigma1 + (1 - theta) * sigma0 : sigma1;
+          if (commit && !(V1 > 0) && failure.empty())
+            {
+              std::ostringstream message;
+              message << "A material point of grain " << c.grain + 1
+                      << " was compressed to the volume " << V1 << " (V/V0 = "
+                      << V1 * material[c.grain]->density() / q[PP::mass]
+                      << ") by a strain increment of trace " << trace(de)
+                      << " in a step of " << dt
+                      << " s (Eq. (39)): the material is compressed far beyond "
+                         "the range of the small-strain model. Lower the "
+                         "impact speed or 'Time integration/Maximum strain "
+                         "increment', or refine the grid.";
+              failure = message.str();
+            }
+          if (commit)
+            {
+              const MaterialModel<dim> &model = *material[c.grain];
+              work.strain_energy_change -=
+                V0 *
+                model.strain_energy_density(PP::get_tensor(q, PP::strain),
+                                            sigma0,
+                                            PP::get_state(q, n_state[c.grain]));
+              q[PP::volume] = V1;
+              PP::set_tensor(q, PP::stress, sigma1);
+              PP::set_tensor(q, PP::strain, PP::get_tensor(q, PP::strain) + de);
+              std::copy(state1.begin(), state1.end(), q + PP::state);
+              work.strain_energy_change +=
+                V1 *
+                model.strain_energy_density(PP::get_tensor(q, PP::strain),
+                                            sigma1,
+                                            PP::get_state(q, n_state[c.grain]));
+              work.elastic_stress_work += V * update.elastic_stress_work;
+              work.plastic_dissipation += V * update.plastic_work;
+            }
 
-        // First term of Eqs. (41), (47): -sum_p grad_pi . sigma_p V_p.
-        double *f = force[c.grain];
-        for (unsigned int k = 0; k < n_nodes; ++k)
-          {
-            const Tensor<1, dim> f_k = -V * (sigma * grad[k]);
-            for (unsigned int d = 0; d < dim; ++d)
-              f[c.dofs[k * dim + d]] += f_k[d];
-          }
-        if (stress[c.grain][0])
-          for (unsigned int k = 0; k < n_nodes; ++k)
-            for (unsigned int d = 0; d < dim; ++d)
-              for (unsigned int e = 0; e < dim; ++e)
-                stress[c.grain][d][c.dofs[k * dim + e]] +=
-                  q[PP::mass] * c.shape_value[k] * sigma[d][e];
-      }
+          // First term of Eqs. (41), (47): -sum_p grad_pi . sigma_p V_p.
+          double *f = force[c.grain];
+          for (unsigned int k = 0; k < c.n_point_nodes; ++k)
+            {
+              const Tensor<1, dim> f_k = -V * (sigma * grad[k]);
+              for (unsigned int d = 0; d < dim; ++d)
+                f[c.dofs[k * dim + d]] += f_k[d];
+            }
+          if (stress[c.grain][0])
+            for (unsigned int k = 0; k < c.n_point_nodes; ++k)
+              for (unsigned int d = 0; d < dim; ++d)
+                for (unsigned int e = 0; e < dim; ++e)
+                  stress[c.grain][d][c.dofs[k * dim + e]] +=
+                    q[PP::mass] * c.shape_value[k] * sigma[d][e];
+        }
+    });
 
     if (commit)
       collective_check(failure, grid.triangulation().get_communicator());
@@ -363,11 +585,14 @@ namespace gmpm
                              const double *)> &f) const
   {
     // DoF 0 of a cell is the first component at its vertex 0, the lowest.
-    for (const PointCache &c : cache)
-      f(c.grain,
-        grains[c.grain]->dof_node_index(c.dofs[0]),
-        c.xi,
-        c.properties);
+    visit_cache([&](const auto &cache) {
+      for (const auto &c : cache)
+        f(c.grain,
+          grains[c.grain]->dof_node_index(
+            grains[c.grain]->cell_dofs(c.cell)[0]),
+          c.xi,
+          c.properties);
+    });
   }
 
 
@@ -401,28 +626,34 @@ namespace gmpm
     for (auto particle = handler.begin(); particle != handler.end();
          ++particle, ++j)
       {
-        const PointCache &c = cache[j];
-        Tensor<1, dim>    dv, x_velocity;
-        double            nodal_dv_square = 0;
-        for (unsigned int k = 0; k < n_nodes; ++k)
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              const unsigned int i    = c.dofs[k * dim + d];
-              const double       dv_i = v1[c.grain][i] - v0[c.grain][i];
-              const double       v_i  = theta == 1 ? v1[c.grain][i] :
-                                                     theta * v1[c.grain][i] +
-                                                (1 - theta) * v0[c.grain][i];
-              dv[d] += c.shape_value[k] * dv_i;
-              x_velocity[d] += c.shape_value[k] * v_i;
-              nodal_dv_square += c.shape_value[k] * dv_i * dv_i;
-            }
+        Tensor<1, dim> dv, x_velocity;
+        double         nodal_dv_square = 0;
+        unsigned int   grain;
+        double        *properties;
+        visit_cache([&](const auto &cache) {
+          const auto &c = cache[j];
+          grain         = c.grain;
+          properties    = c.properties;
+          for (unsigned int k = 0; k < c.n_point_nodes; ++k)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const unsigned int i    = c.dofs[k * dim + d];
+                const double       dv_i = v1[c.grain][i] - v0[c.grain][i];
+                const double       v_i  = theta == 1 ? v1[c.grain][i] :
+                                                       theta * v1[c.grain][i] +
+                                                  (1 - theta) * v0[c.grain][i];
+                dv[d] += c.shape_value[k] * dv_i;
+                x_velocity[d] += c.shape_value[k] * v_i;
+                nodal_dv_square += c.shape_value[k] * dv_i * dv_i;
+              }
+        });
         if (!std::isfinite(dv.norm_square() + x_velocity.norm_square()) &&
             failure.empty())
           {
             std::ostringstream where;
             where << "The time step became unstable: a material point of "
                      "grain "
-                  << c.grain + 1 << " at (" << particle->get_location()
+                  << grain + 1 << " at (" << particle->get_location()
                   << ") took a non-finite velocity from the grid. Lower "
                      "'Time integration/CFL number' or 'Maximum strain "
                      "increment'.";
@@ -435,7 +666,7 @@ namespace gmpm
           {
             const std::string name = parameters::Boundary<dim>::side_name(side);
             std::ostringstream where;
-            where << "A material point of grain " << c.grain + 1 << " at ("
+            where << "A material point of grain " << grain + 1 << " at ("
                   << particle->get_location() << ") moving at "
                   << x_velocity.norm() << " m/s would cross the " << name
                   << " wall ('Boundary/" << name << "') in a step of " << dt
@@ -444,15 +675,15 @@ namespace gmpm
                      "cells per step) or the speed of the grain or wall.";
             failure = where.str();
           }
-        const double m_p = c.properties[PP::mass];
+        const double m_p = properties[PP::mass];
         energy.grid_velocity_change += m_p * nodal_dv_square;
         // Eq. (84), with the sign that makes it a dissipated energy.
         energy.lumped_mass_decrement +=
           0.5 * m_p * (nodal_dv_square - dv.norm_square());
         for (unsigned int d = 0; d < dim; ++d)
-          c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
-        particle->set_location(grid.wrap(x));      // Eq. (42)
-        energy.mass_displacement[c.grain] += m_p * dt * x_velocity;
+          properties[PP::velocity + d] += dv[d]; // Eq. (43)
+        particle->set_location(grid.wrap(x));    // Eq. (42)
+        energy.mass_displacement[grain] += m_p * dt * x_velocity;
       }
     // Stop on every rank, with the output so far, rather than drop the
     // point silently.

@@ -192,6 +192,16 @@ namespace gmpm
     unsigned int
     dof_colour(const unsigned int i) const;
 
+    /**
+     * With uGIMP shape functions: the local index of the first component at
+     * the grid node of integer coordinates @p index
+     * (BackgroundGrid::node_index()), or numbers::invalid_unsigned_int if
+     * the node is not one of the grain's (outside its footprint or the
+     * domain).
+     */
+    unsigned int
+    node_dof(const std::array<int, dim> &index) const;
+
     /** BackgroundGrid::node_index() of the node of local DoF @p i. */
     const std::array<unsigned int, dim> &
     dof_node_index(const unsigned int i) const;
@@ -253,6 +263,11 @@ namespace gmpm
     std::vector<unsigned int> grid_index;
     std::vector<unsigned int> colour;
     PeriodicNodes<dim>        periodic_nodes;
+    /** node_dof() on the bounding box of the footprint's nodes: its lowest
+     *  node, its nodes per direction and their first local DoFs. */
+    std::array<int, dim>          node_box_lower;
+    std::array<unsigned int, dim> node_box_size;
+    std::vector<unsigned int>     node_box_dofs;
 
     Vector nodal_mass;
     Vector nodal_momentum;
@@ -283,6 +298,23 @@ namespace gmpm
       return nullptr;
     return cell_dof_table.data() +
            (cell - footprint_cells.begin()) * dofs_per_cell;
+  }
+
+
+  template <int dim>
+  inline unsigned int
+  GrainField<dim>::node_dof(const std::array<int, dim> &index) const
+  {
+    std::size_t entry = 0, stride = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        const int i = index[d] - node_box_lower[d];
+        if (i < 0 || i >= int(node_box_size[d]))
+          return invalid;
+        entry += i * stride;
+        stride *= node_box_size[d];
+      }
+    return node_box_dofs[entry];
   }
 
 

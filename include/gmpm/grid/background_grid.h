@@ -99,13 +99,18 @@ namespace gmpm
     std::map<CellId::binary_type, unsigned int>
     owned_cells_by_id() const;
 
+    /** The shape functions of Geometry. */
+    parameters::ShapeFunctions
+    shape_functions() const;
+
     /**
      * Probing colour of the grid node at @p vertex: nodes of one colour
-     * are at least three nodes apart in every direction, also across
-     * periodic sides, so no node has two of them among its neighbours
-     * (Eq. (115) in 2D: 9 colours, 3 per direction; in a periodic
-     * direction of 3k + r cells, 3 + r, the last r nodes before the wrap
-     * taking colours of their own).
+     * are at least s nodes apart in every direction, also across periodic
+     * sides, so no node has two of them among the nodes it shares a point
+     * with: s = 3 with linear shape functions (Eq. (115) in 2D: 9 colours,
+     * 3 per direction), 5 with uGIMP (a point touches 3 nodes per
+     * direction). In a periodic direction of s k + r cells there are s + r,
+     * the last r nodes before the wrap taking colours of their own.
      */
     unsigned int
     node_colour(const Point<dim> &vertex) const;
@@ -138,6 +143,9 @@ namespace gmpm
     Point<dim>                                upper;
     std::array<bool, dim>                     periodic;
     std::array<unsigned int, dim>             n_cells;
+    parameters::ShapeFunctions                shapes;
+    /** s of node_colour(). */
+    unsigned int colour_spacing;
 
     /** Compressed rows of vertex_neighbourhood(). */
     std::vector<unsigned int> neighbourhood_start;

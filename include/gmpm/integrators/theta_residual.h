@@ -201,10 +201,10 @@ namespace gmpm
      */
     std::vector<std::vector<std::int64_t>> unknown_index;
     std::vector<std::vector<int>>          unknown_colour;
-    /** Per grain, the DoFs of its locally owned footprint cells. */
-    std::vector<std::vector<const unsigned int *>> cell_dofs;
+    /** Per grain, ParticleGridTransfer::point_stencils(). */
+    std::vector<std::vector<const unsigned int *>> point_stencils;
 
-    /** Fill unknown_index, unknown_colour and cell_dofs. Collective. */
+    /** Fill unknown_index, unknown_colour and point_stencils. Collective. */
     void
     number_unknowns();
 

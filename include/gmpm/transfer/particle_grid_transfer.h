@@ -5,6 +5,7 @@
 #include <gmpm/grid/background_grid.h>
 #include <gmpm/materials/material_model.h>
 #include <gmpm/particles/material_points.h>
+#include <gmpm/transfer/gimp_shape.h>
 #include <gmpm/transfer/q1_shape.h>
 
 #include <deal.II/base/symmetric_tensor.h>
@@ -20,9 +21,11 @@ namespace gmpm
   /**
    * The particle <-> grid maps of one step (Section 3.3). locate() caches,
    * for every locally owned material point, its cell, grain, the grain's
-   * DoFs on that cell, and the Q1 shape values s(xi_i - xi_p) and gradients
-   * grad_pi of Eq. (20); every transfer of the step reuses the cache and
-   * none recomputes shape functions.
+   * DoFs at the point's nodes, and the shape values s(xi_i - xi_p) and
+   * gradients grad_pi of Eq. (20) (Geometry/Shape functions: the Q1
+   * functions of the point's cell, or uGIMP on 3^dim nodes around it);
+   * every transfer of the step reuses the cache and none recomputes shape
+   * functions.
    */
   template <int dim>
   class ParticleGridTransfer
@@ -35,7 +38,9 @@ namespace gmpm
     /**
      * @p grain_material maps a grain to an entry of @p materials;
      * @p wall_sides marks the sides of the domain that are walls
-     * (parameters::Boundary::wall_sides()), which no point may cross.
+     * (parameters::Boundary::wall_sides()), which no point may cross;
+     * @p points_per_cell the k of the seeding sub-grid, whose sub-cell of
+     * size h / k is a point's domain for uGIMP shape functions.
      */
     ParticleGridTransfer(
       const BackgroundGrid<dim>                              &grid,
@@ -43,7 +48,8 @@ namespace gmpm
       MaterialPoints<dim>                                    &points,
       const std::vector<std::unique_ptr<MaterialModel<dim>>> &materials,
       const std::vector<unsigned int>                        &grain_material,
-      const std::array<bool, 2 *dim>                         &wall_sides = {});
+      const std::array<bool, 2 *dim>                         &wall_sides = {},
+      const unsigned int points_per_cell                                 = 2);
 
     /**
      * Step 1-2 of a step: cache shape functions of every point and rebuild
@@ -172,21 +178,107 @@ namespace gmpm
     const MaterialModel<dim> &
     material(const unsigned int grain) const;
 
+    /**
+     * The distinct lists of local DoFs of grain @p grain that one locally
+     * owned point touches (node-major, dim per node), each of
+     * dofs_per_point() entries: two unknowns of the grain are coupled by
+     * the points only if one list holds both. With linear shape functions
+     * these are the grain's footprint cells.
+     */
+    std::vector<const unsigned int *>
+    point_stencils(const Grains &grains, const unsigned int grain) const;
+
+    /** Entries of a list of point_stencils(): nodes per point times dim. */
+    unsigned int
+    dofs_per_point() const;
+
   private:
+    template <unsigned int n>
     struct PointCache
     {
-      double             *properties;
-      const unsigned int *dofs;
-      unsigned int        grain;
-      unsigned int        cell;
+      static constexpr unsigned int n_point_nodes = n;
+      double                       *properties;
+      const unsigned int           *dofs;
+      unsigned int                  grain;
+      unsigned int                  cell;
       /** Position in the reference cell [0, 1]^dim. */
       Point<dim>     xi;
-      double         shape_value[n_nodes];
-      Tensor<1, dim> shape_grad[n_nodes];
+      double         shape_value[n];
+      Tensor<1, dim> shape_grad[n];
       /** The point lies on a face of its cell (a coordinate of xi is 0 or
-       *  1), where some shape values are zero. */
+       *  1), where some shape values are zero (linear functions only). */
       bool on_face;
     };
+    using LinearCache = PointCache<n_nodes>;
+    struct GimpCache : PointCache<UniformGimpShape<dim>::n_nodes>
+    {
+      /** Lattice offset of the first node in each direction from the
+       *  cell's lowest node (UniformGimpShape::evaluate()). */
+      int first[dim];
+    };
+
+    /** Integer offset, along direction @p d, of node @p k of a point from
+     *  the lowest node of the point's cell. */
+    static int
+    node_offset(const LinearCache &c,
+                const unsigned int k,
+                const unsigned int d);
+    static int
+    node_offset(const GimpCache &c, const unsigned int k, const unsigned int d);
+
+    /** Call @p f with the cache of the shape functions in use. */
+    template <class F>
+    void
+    visit_cache(const F &f) const;
+
+    /**
+     * The nodes a uGIMP point of a cell may touch: offsets -1 to 2 from the
+     * cell's lowest node in each direction, 4^dim of them, node b at
+     * offsets (b / 4^d) % 4 - 1. Per node the grain's first local DoF, or
+     * numbers::invalid_unsigned_int outside the domain; complete is false
+     * if a node inside the domain is outside the grain's footprint.
+     */
+    struct GimpBlock
+    {
+      static constexpr unsigned int n     = dim == 2 ? 16 : 64;
+      unsigned int                  cell  = numbers::invalid_unsigned_int;
+      unsigned int                  grain = numbers::invalid_unsigned_int;
+      unsigned int                  first_dof[n];
+      bool                          complete;
+    };
+
+    /** Fill @p block for the cell and grain of @p c. */
+    void
+    gimp_block(const GimpCache &c,
+               const Grains    &grains,
+               GimpBlock       &block) const;
+
+    /**
+     * The uGIMP DoFs of point @p c into @p dofs (dim per node) from the
+     * @p block of its cell: a node outside the domain gets none (the DoFs
+     * of the cell's lowest node and a zero weight), its value and gradient
+     * taken out and the others renormalised (a partition of unity again,
+     * with gradients summing to zero).
+     */
+    void
+    gimp_stencil(GimpCache       &c,
+                 const GimpBlock &block,
+                 unsigned int    *dofs) const;
+
+    /**
+     * Rebuild, on every rank, the footprints of the grains that @p rebuild
+     * flags on some rank (flags made the same on all ranks), from the cells
+     * of their points in @p cache; false if none. Collective.
+     */
+    template <class Cache>
+    bool
+    rebuild_flagged_footprints(const std::vector<Cache> &cache,
+                               Grains                   &grains,
+                               std::vector<bool>        &rebuild) const;
+
+    /** Cache the uGIMP functions of every point (in locate()). */
+    void
+    locate_gimp(Grains &grains);
 
     /**
      * The shape gradients of point @p c for its strain rate and internal
@@ -201,14 +293,22 @@ namespace gmpm
      * too: the gradient is then one-sided, still consistent.
      */
     const Tensor<1, dim> *
-    point_gradients(const PointCache &c,
-                    const double     *mass,
+    point_gradients(const LinearCache &c,
+                    const double      *mass,
                     Tensor<1, dim> (&adjusted)[n_nodes]) const;
+
+    /** uGIMP gradients are continuous and vanish where the values do: the
+     *  cached ones. */
+    const Tensor<1, dim> *
+    point_gradients(const GimpCache &c,
+                    const double *,
+                    Tensor<1, dim> (&)[n_nodes]) const;
 
     /** Symmetric gradient (19) of the grain velocity @p v at a point with
      *  the shape gradients @p grad. */
+    template <class Cache>
     SymmetricTensor<2, dim>
-    strain_rate(const PointCache     &c,
+    strain_rate(const Cache          &c,
                 const Tensor<1, dim> *grad,
                 const double         *v) const;
 
@@ -219,15 +319,65 @@ namespace gmpm
     const std::vector<unsigned int>                        &grain_material;
     const std::array<bool, 2 * dim>                         wall_sides;
     const Q1Shape<dim>                                      shape;
-    std::vector<PointCache>                                 cache;
+    const bool                                              gimp;
+    const UniformGimpShape<dim>                             gimp_shape;
+    std::vector<LinearCache>                                cache;
+    std::vector<GimpCache>                                  gimp_cache;
+    /** The DoFs of gimp_cache[j] at entries j * dofs_per_point(). */
+    std::vector<unsigned int> gimp_dofs;
   };
+
+
+  template <int dim>
+  inline int
+  ParticleGridTransfer<dim>::node_offset(const LinearCache &,
+                                         const unsigned int k,
+                                         const unsigned int d)
+  {
+    return (k >> d) & 1;
+  }
+
+
+  template <int dim>
+  inline int
+  ParticleGridTransfer<dim>::node_offset(const GimpCache   &c,
+                                         const unsigned int k,
+                                         const unsigned int d)
+  {
+    unsigned int q = k;
+    for (unsigned int e = 0; e < d; ++e)
+      q /= 3;
+    return c.first[d] + int(q % 3);
+  }
+
+
+  template <int dim>
+  template <class F>
+  inline void
+  ParticleGridTransfer<dim>::visit_cache(const F &f) const
+  {
+    if (gimp)
+      f(gimp_cache);
+    else
+      f(cache);
+  }
+
+
+  template <int dim>
+  inline const Tensor<1, dim> *
+  ParticleGridTransfer<dim>::point_gradients(const GimpCache &c,
+                                             const double *,
+                                             Tensor<1, dim> (&)[n_nodes]) const
+  {
+    return c.shape_grad;
+  }
 
 
   template <int dim>
   inline const Tensor<1, dim> *
   ParticleGridTransfer<dim>::point_gradients(
-    const PointCache &c,
-    const double     *mass,
+    const LinearCache &c,
+    const double      *mass,
     Tensor<1, dim> (&adjusted)[n_nodes]) const
   {
     if (!c.on_face)
@@ -248,13 +398,14 @@ namespace gmpm
 
 
   template <int dim>
+  template <class Cache>
   inline SymmetricTensor<2, dim>
-  ParticleGridTransfer<dim>::strain_rate(const PointCache     &c,
+  ParticleGridTransfer<dim>::strain_rate(const Cache          &c,
                                          const Tensor<1, dim> *grad,
                                          const double         *v) const
   {
     Tensor<2, dim> grad_v;
-    for (unsigned int k = 0; k < n_nodes; ++k)
+    for (unsigned int k = 0; k < Cache::n_point_nodes; ++k)
       for (unsigned int d = 0; d < dim; ++d)
         grad_v[d] += v[c.dofs[k * dim + d]] * grad[k];
     return symmetrize(grad_v);
