@@ -167,6 +167,7 @@ namespace gmpm
       origin += (c.first[d] + 1) * stride;
     const unsigned int lowest = block.first_dof[1 + (dim == 2 ? 4 : 4 + 16)];
     double             kept   = 0;
+    bool               cut    = false;
     Tensor<1, dim>     orphaned;
     for (unsigned int k = 0; k < n; ++k)
       {
@@ -178,6 +179,7 @@ namespace gmpm
         if (first == numbers::invalid_unsigned_int)
           {
             // Outside the domain: the node does not exist.
+            cut = cut || c.shape_value[k] != 0;
             orphaned += c.shape_grad[k];
             c.shape_value[k] = 0;
             c.shape_grad[k]  = 0;
@@ -191,9 +193,9 @@ namespace gmpm
               dofs[k * dim + d] = first + d;
           }
       }
-    if (kept < 1.)
-      // S_k / T and its gradient (grad S_k - (S_k / T) grad T) / T, with
-      // grad T = -orphaned.
+    if (cut)
+      // The point's domain reaches past the last node: S_k / T and its gradient
+      // (grad S_k - (S_k / T) grad T) / T, with grad T = -orphaned.
       for (unsigned int k = 0; k < n; ++k)
         {
           c.shape_value[k] /= kept;
