@@ -5,8 +5,8 @@
 // benchmarks/contact_energy.py. Shared-node contact corrects the nodes
 // both footprints share as soon as the disks are a cell apart, and the
 // collision loses about a third of the energy explicitly (measured 30 %)
-// and 40 % implicitly; correcting only where the disks' material is less
-// than a cell apart loses 11 % explicitly and 34 % implicitly (the lumped
+// and 41 % implicitly; correcting only where the disks' material is less
+// than a cell apart loses 11 % explicitly and 35 % implicitly (the lumped
 // mass term, which falls with the time step, dominates the rest). For both
 // detections and integrators: total momentum is conserved to round-off
 // (1e-12 of the momentum of one disk) until a disk reaches a wall, no point

@@ -12,7 +12,7 @@
 // energy_balance column (E + dissipated - contact and gravity work - E0,
 // over the largest E) closes to round-off explicit, where the error of
 // the staggered update is the leapfrog_dissipation column (measured
-// -0.53 % of W: the scheme gains that energy), and to 0.1 % implicit
+// -0.37 % of W: the scheme gains that energy), and to 0.1 % implicit
 // (0.05 %). Viscous
 // damping (c = 200 1/s, near critical for the first mode), explicit and
 // implicit (theta = 1/2, 10 dt_exp); the remaining kinetic energy is below

@@ -18,8 +18,8 @@
 //    strain, so the piston force grows as F = E' W / H delta with
 //    E' = E / (1 - nu^2) = 1.0989 MPa; the slope of the force against the
 //    piston displacement over the second half of the loading is checked
-//    against it (measured: 1.0 % stiffer), the floor force against the
-//    piston force (0.07 % of the final force apart) and the block's
+//    against it (measured: 1.8 % softer), the floor force against the
+//    piston force (0.02 % of the final force apart) and the block's
 //    volume-averaged stress against sigma_yy = -F / W, sigma_xx = 0.
 
 #include <gmpm/parameters/run_parameters.h>

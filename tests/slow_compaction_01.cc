@@ -5,15 +5,15 @@
 // and implicit theta = 1/2 at 100 dt_exp (steps of 7.3 us, a third of a
 // crossing). The piston force (grain 6, contact_force_y) still carries the
 // stress waves the contacts excite, so its value at the last step is a
-// phase of them (measured 30.1 kN/m explicit, 21.8 implicit); the final
+// phase of them (measured 28.3 kN/m explicit, 26.0 implicit); the final
 // force compared is its time average (trapezoidal) over the last fifth of
 // the run, 100 us or four crossings. Measured relative differences for
-// other windows: last tenth 4.5 % (7 implicit samples of the waves), last
-// 30 % 0.56 %, last half 2.4 % (the load rises through the window, and the
-// implicit force curve is about 2.5 % off in places,
-// benchmarks/slow_compaction.py), whole run 1.4 %. Checked: both runs reach
+// other windows: last tenth 1.2 % (7 implicit samples of the waves), last
+// 30 % 1.5 %, last half 0.64 % (the load rises through the window, and the
+// implicit force curve is 2.4-4.3 % off in places at 100 dt_exp,
+// benchmarks/slow_compaction.py), whole run 2.4 %. Checked: both runs reach
 // the end, the implicit one with every step converged and no halving, and
-// the final forces agree within 2 % (measured 0.14 %).
+// the final forces agree within 2 % (measured 0.63 %).
 
 #include "run_scene.h"
 #include "scenes.h"

@@ -157,10 +157,14 @@ namespace gmpm
         AssertThrow(group_index < frozen_velocity.size(), ExcInternalError());
         g.v_cm = frozen_velocity[group_index];
       }
-    g.V_f = parameters.volume_weighting ? // Eq. (55)
-              volume / grid_nodes.node_volume().local_element(
-                         entries[begin].node * dim) :
-              1.;
+    g.V_f = 1.;
+    if (parameters.volume_weighting)
+      {
+        g.V_f = volume / grid_nodes.node_volume().local_element(
+                           entries[begin].node * dim); // Eq. (55)
+        if (!parameters.overlap_repulsion)
+          g.V_f = std::min(g.V_f, 1.);
+      }
   }
 
 

@@ -22,6 +22,20 @@ namespace gmpm
                           "correction of Eqs. (51)-(52) (the paper compares "
                           "both in Section 8.5).");
         prm.declare_entry(
+          "Overlap repulsion",
+          "false",
+          Patterns::Bool(),
+          "With volume weighting: true lets V_f exceed 1 where the grains' "
+          "points interpenetrate, so that the correction overshoots the "
+          "centre-of-mass velocity and the grains repel (Eq. (55) as the "
+          "paper states it); false limits V_f to 1: the approach is stopped "
+          "fully where the grains' material fills the node and never "
+          "reversed. The overshoot is a velocity reversal, not the force of "
+          "a potential: under a sustained load it adds energy at the "
+          "contacts until the run blows up, with either integrator "
+          "(benchmarks/README.md, 'Volume weighting under a sustained "
+          "load').");
+        prm.declare_entry(
           "Contact detection",
           "shared node",
           Patterns::Selection("shared node|gap"),
@@ -71,6 +85,7 @@ namespace gmpm
       prm.enter_subsection("Contact");
       {
         volume_weighting      = prm.get_bool("Volume weighting");
+        overlap_repulsion     = prm.get_bool("Overlap repulsion");
         detection             = prm.get("Contact detection") == "gap" ?
                                   ContactDetection::gap :
                                   ContactDetection::shared_node;

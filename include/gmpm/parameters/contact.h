@@ -33,6 +33,12 @@ namespace gmpm
     {
       /** Scale the contact correction by the volume fraction, Eq. (55). */
       bool volume_weighting;
+      /**
+       * Let V_f exceed 1 where the grains' points interpenetrate, so that
+       * the correction overshoots and pushes them apart (Eq. (55) as the
+       * paper states it); false limits V_f to 1.
+       */
+      bool overlap_repulsion;
       /** Where grains touch. */
       ContactDetection detection;
       /** Coulomb coefficient of pairs not listed (-). */
