@@ -237,7 +237,6 @@ namespace gmpm
         c.grain      = static_cast<unsigned int>(c.properties[PP::grain]);
         c.cell       = particle->get_surrounding_cell()->active_cell_index();
         c.xi         = particle->get_reference_location();
-        c.on_face    = false;
         c.dofs       = gimp_dofs.data() + std::size_t(j) * n * dim;
         evaluate(c);
         // Points of a cell come one after the other: one block per cell

@@ -205,11 +205,13 @@ namespace gmpm
       Point<dim>     xi;
       double         shape_value[n];
       Tensor<1, dim> shape_grad[n];
+    };
+    struct LinearCache : PointCache<n_nodes>
+    {
       /** The point lies on a face of its cell (a coordinate of xi is 0 or
-       *  1), where some shape values are zero (linear functions only). */
+       *  1), where some shape values are zero. */
       bool on_face;
     };
-    using LinearCache = PointCache<n_nodes>;
     struct GimpCache : PointCache<UniformGimpShape<dim>::n_nodes>
     {
       /** Lattice offset of the first node in each direction from the
