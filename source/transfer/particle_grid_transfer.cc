@@ -45,7 +45,6 @@ namespace gmpm
         locate_gimp(grains);
         return;
       }
-    using PP = PointProperties<dim>;
     Tensor<1, dim> inverse_h;
     for (unsigned int d = 0; d < dim; ++d)
       inverse_h[d] = 1. / grid.cell_size()[d];
@@ -58,11 +57,8 @@ namespace gmpm
          ++particle, ++j)
       {
         LinearCache &c = cache[j];
-        c.properties   = particle->get_properties().data();
-        c.grain        = static_cast<unsigned int>(c.properties[PP::grain]);
-        c.cell         = particle->get_surrounding_cell()->active_cell_index();
-        c.xi           = particle->get_reference_location();
-        c.on_face      = false;
+        locate_point(*particle, c);
+        c.on_face = false;
         for (unsigned int d = 0; d < dim; ++d)
           c.on_face = c.on_face || c.xi[d] == 0. || c.xi[d] == 1.;
         Q1Shape<dim>::evaluate(c.xi, c.shape_value, c.shape_grad);
@@ -209,7 +205,6 @@ namespace gmpm
   void
   ParticleGridTransfer<dim>::locate_gimp(Grains &grains)
   {
-    using PP                 = PointProperties<dim>;
     constexpr unsigned int n = GimpCache::n_point_nodes;
     Tensor<1, dim>         inverse_h;
     for (unsigned int d = 0; d < dim; ++d)
@@ -233,11 +228,8 @@ namespace gmpm
          ++particle, ++j)
       {
         GimpCache &c = gimp_cache[j];
-        c.properties = particle->get_properties().data();
-        c.grain      = static_cast<unsigned int>(c.properties[PP::grain]);
-        c.cell       = particle->get_surrounding_cell()->active_cell_index();
-        c.xi         = particle->get_reference_location();
-        c.dofs       = gimp_dofs.data() + std::size_t(j) * n * dim;
+        locate_point(*particle, c);
+        c.dofs = gimp_dofs.data() + std::size_t(j) * n * dim;
         evaluate(c);
         // Points of a cell come one after the other: one block per cell
         // and grain.
@@ -621,20 +613,16 @@ namespace gmpm
 
     TransferEnergy energy;
     energy.mass_displacement.resize(grains.size());
-    auto        &handler = points.handler();
-    unsigned int j       = 0;
-    std::string  failure;
-    for (auto particle = handler.begin(); particle != handler.end();
-         ++particle, ++j)
-      {
-        Tensor<1, dim> dv, x_velocity;
-        double         nodal_dv_square = 0;
-        unsigned int   grain;
-        double        *properties;
-        visit_cache([&](const auto &cache) {
-          const auto &c = cache[j];
-          grain         = c.grain;
-          properties    = c.properties;
+    auto       &handler = points.handler();
+    std::string failure;
+    visit_cache([&](const auto &cache) {
+      unsigned int j = 0;
+      for (auto particle = handler.begin(); particle != handler.end();
+           ++particle, ++j)
+        {
+          const auto    &c = cache[j];
+          Tensor<1, dim> dv, x_velocity;
+          double         nodal_dv_square = 0;
           for (unsigned int k = 0; k < c.n_point_nodes; ++k)
             for (unsigned int d = 0; d < dim; ++d)
               {
@@ -647,45 +635,46 @@ namespace gmpm
                 x_velocity[d] += c.shape_value[k] * v_i;
                 nodal_dv_square += c.shape_value[k] * dv_i * dv_i;
               }
-        });
-        if (!std::isfinite(dv.norm_square() + x_velocity.norm_square()) &&
-            failure.empty())
-          {
-            std::ostringstream where;
-            where << "The time step became unstable: a material point of "
-                     "grain "
-                  << grain + 1 << " at (" << particle->get_location()
-                  << ") took a non-finite velocity from the grid. Lower "
-                     "'Time integration/CFL number' or 'Maximum strain "
-                     "increment'.";
-            failure = where.str();
-          }
-        const Point<dim>   x    = particle->get_location() + dt * x_velocity;
-        const unsigned int side = grid.side_beyond(x);
-        if (side != numbers::invalid_unsigned_int && wall_sides[side] &&
-            failure.empty())
-          {
-            const std::string name = parameters::Boundary<dim>::side_name(side);
-            std::ostringstream where;
-            where << "A material point of grain " << grain + 1 << " at ("
-                  << particle->get_location() << ") moving at "
-                  << x_velocity.norm() << " m/s would cross the " << name
-                  << " wall ('Boundary/" << name << "') in a step of " << dt
-                  << " s: the wall contact did not stop it. Lower 'Time "
-                     "integration/CFL number' (a point moves at most alpha "
-                     "cells per step) or the speed of the grain or wall.";
-            failure = where.str();
-          }
-        const double m_p = properties[PP::mass];
-        energy.grid_velocity_change += m_p * nodal_dv_square;
-        // Eq. (84), with the sign that makes it a dissipated energy.
-        energy.lumped_mass_decrement +=
-          0.5 * m_p * (nodal_dv_square - dv.norm_square());
-        for (unsigned int d = 0; d < dim; ++d)
-          properties[PP::velocity + d] += dv[d]; // Eq. (43)
-        particle->set_location(grid.wrap(x));    // Eq. (42)
-        energy.mass_displacement[grain] += m_p * dt * x_velocity;
-      }
+          if (!std::isfinite(dv.norm_square() + x_velocity.norm_square()) &&
+              failure.empty())
+            {
+              std::ostringstream where;
+              where << "The time step became unstable: a material point of "
+                       "grain "
+                    << c.grain + 1 << " at (" << particle->get_location()
+                    << ") took a non-finite velocity from the grid. Lower "
+                       "'Time integration/CFL number' or 'Maximum strain "
+                       "increment'.";
+              failure = where.str();
+            }
+          const Point<dim>   x    = particle->get_location() + dt * x_velocity;
+          const unsigned int side = grid.side_beyond(x);
+          if (side != numbers::invalid_unsigned_int && wall_sides[side] &&
+              failure.empty())
+            {
+              const std::string name =
+                parameters::Boundary<dim>::side_name(side);
+              std::ostringstream where;
+              where << "A material point of grain " << c.grain + 1 << " at ("
+                    << particle->get_location() << ") moving at "
+                    << x_velocity.norm() << " m/s would cross the " << name
+                    << " wall ('Boundary/" << name << "') in a step of " << dt
+                    << " s: the wall contact did not stop it. Lower 'Time "
+                       "integration/CFL number' (a point moves at most alpha "
+                       "cells per step) or the speed of the grain or wall.";
+              failure = where.str();
+            }
+          const double m_p = c.properties[PP::mass];
+          energy.grid_velocity_change += m_p * nodal_dv_square;
+          // Eq. (84), with the sign that makes it a dissipated energy.
+          energy.lumped_mass_decrement +=
+            0.5 * m_p * (nodal_dv_square - dv.norm_square());
+          for (unsigned int d = 0; d < dim; ++d)
+            c.properties[PP::velocity + d] += dv[d]; // Eq. (43)
+          particle->set_location(grid.wrap(x));      // Eq. (42)
+          energy.mass_displacement[c.grain] += m_p * dt * x_velocity;
+        }
+    });
     // Stop on every rank, with the output so far, rather than drop the
     // point silently.
     collective_check(failure, grid.triangulation().get_communicator());

@@ -278,6 +278,12 @@ namespace gmpm
                                Grains                   &grains,
                                std::vector<bool>        &rebuild) const;
 
+    /** The properties, grain, cell and reference position of @p particle
+     *  into @p c. */
+    template <unsigned int n>
+    static void
+    locate_point(Particles::ParticleAccessor<dim> &particle, PointCache<n> &c);
+
     /** Cache the uGIMP functions of every point (in locate()). */
     void
     locate_gimp(Grains &grains);
@@ -350,6 +356,21 @@ namespace gmpm
     for (unsigned int e = 0; e < d; ++e)
       q /= 3;
     return c.first[d] + int(q % 3);
+  }
+
+
+  template <int dim>
+  template <unsigned int n>
+  inline void
+  ParticleGridTransfer<dim>::locate_point(
+    Particles::ParticleAccessor<dim> &particle,
+    PointCache<n>                    &c)
+  {
+    using PP     = PointProperties<dim>;
+    c.properties = particle.get_properties().data();
+    c.grain      = static_cast<unsigned int>(c.properties[PP::grain]);
+    c.cell       = particle.get_surrounding_cell()->active_cell_index();
+    c.xi         = particle.get_reference_location();
   }
 
 
