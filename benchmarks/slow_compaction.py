@@ -9,15 +9,16 @@ both schemes now become unstable at the contacts (see the scenes' headers).
 
     python3 benchmarks/slow_compaction.py [column|granular]
         [--factors 10,100,1000] [--thetas 0.5,1] [--end-time T] [--bins 20]
-        [--reference DIR] [--jobs 2]
+        [--reference DIR] [--jobs 2] [--set 'Geometry/Shape functions=uGIMP' ...]
 
 Runs the explicit scheme at alpha = 0.25 and the implicit scheme (the
 scene's solver settings: geometric multigrid on the contact-coupled
 operator) at theta in --thetas and dt = k dt_exp for each k of --factors,
 and a reference: explicit at alpha = 0.1 (column: 34 000 steps, 3 min on
 one core; --reference DIR reuses the output directory of such a run).
---jobs runs that many at a time. Quantities of interest, from the per-grain
-table: the piston force history F(t) (grain 6, contact_force_y), as its
+--jobs runs that many at a time. --set overrides an entry of the scene in
+every run (subsection path/entry=value). Quantities of interest, from the
+per-grain table: the piston force history F(t) (grain 6, contact_force_y), as its
 mean over each of --bins equal intervals of [0, T] (from the accumulated
 impulse, so that runs with different steps compare), error = max over the
 intervals |F - F_ref| / max |F_ref|; and the final mean pressure
@@ -35,6 +36,9 @@ import tempfile
 import numpy as np
 
 from gmpm_runs import TOP, build_gmpm, grain_table, run as run_gmpm
+
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+from study import parse_setting, prm_block  # noqa: E402
 
 # Scene file and the number of its piston grain.
 SCENES = {"column": ("slow_compaction.prm", 6),
@@ -70,12 +74,15 @@ def main():
     parser.add_argument("--reference", default=None,
                         help="output directory of an explicit alpha = 0.1 run of the scene")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--set", action="append", default=[],
+                        help="override an entry in every run: 'path/entry=value'")
     args = parser.parse_args()
     gmpm = build_gmpm()
     scene_file, piston_grain = SCENES[args.scene]
     scene = open(os.path.join(TOP, "prm", scene_file)).read()
     if args.end_time:
         scene += "\nsubsection Time integration\n  set End time = %g\nend\n" % args.end_time
+    scene += prm_block([parse_setting(s) for s in args.set])
     output = "  set Output interval = 0\n  set Statistics interval = 1\n"
 
     def explicit(alpha):

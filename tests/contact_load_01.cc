@@ -44,16 +44,8 @@ subsection Geometry
   set Number of cells = 18, 20
   set Shape functions = uGIMP
 end
-subsection Materials
-  subsection Material 1
-    set Name              = photoelastic
-    set Density           = 1900
-    set Elastic constants = bulk and shear
-    set Bulk modulus      = 4.786e9
-    set Shear modulus     = 2.893e9
-  end
-end
-subsection Grains
+)" + photoelastic_material() +
+                 R"(subsection Grains
   set Number of grains = 2
   set Points per cell  = 2
   subsection Grain 1

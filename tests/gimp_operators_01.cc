@@ -9,7 +9,8 @@
 // - the Jacobian assembled by probing the linearized Newton residual
 //   equals the matrix-free J r of GMRES, (F(x + eps r) - F(x)) / eps, to
 //   the finite-difference truncation (bound 1e-5): the point stencils
-//   that place the probed entries cover every coupling;
+//   that place the probed entries cover every coupling; so does the
+//   Jacobian composed by 'Preconditioner coupling = contact by iterate';
 // - it stores about (5/3)^2 of the linear operator's entries per row;
 // - the geometric multigrid V-cycle built on it (bilinear prolongation
 //   between the grid's levels, as for linear shape functions) reduces the
@@ -64,15 +65,18 @@ main(int argc, char **argv)
 
   const std::vector<double> r           = pseudo_random(*gimp.jacobian[1], 1);
   const std::vector<double> matrix_free = gimp.matrix_free(r);
-  std::vector<double>       Jr, difference(r.size());
-  gimp.jacobian[1]->vmult(r, Jr);
-  for (unsigned int i = 0; i < r.size(); ++i)
-    difference[i] = Jr[i] - matrix_free[i];
-  const double relative = norm(difference) / norm(matrix_free);
-  deallog << "contact: ||J r - (F(x + eps r) - F(x)) / eps|| / ||J r|| < "
-             "1e-5: "
-          << check(relative < 1e-5) << " (" << std::setprecision(2) << relative
-          << ")" << std::setprecision(6) << std::endl;
+  for (unsigned int c = 1; c < 3; ++c)
+    {
+      std::vector<double> Jr, difference(r.size());
+      gimp.jacobian[c]->vmult(r, Jr);
+      for (unsigned int i = 0; i < r.size(); ++i)
+        difference[i] = Jr[i] - matrix_free[i];
+      const double relative = norm(difference) / norm(matrix_free);
+      deallog << (c == 1 ? "contact" : "contact by iterate")
+              << ": ||J r - (F(x + eps r) - F(x)) / eps|| / ||J r|| < 1e-5: "
+              << check(relative < 1e-5) << " (" << std::setprecision(2)
+              << relative << ")" << std::setprecision(6) << std::endl;
+    }
 
   const auto   V      = gmpm::solvers::geometric_multigrid(*gimp.jacobian[1],
                                                     *gimp.residual[1],

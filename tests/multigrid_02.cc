@@ -19,7 +19,13 @@
 //   finite-difference truncation too (bound 1e-5; 32 periodic cells, 5
 //   node colours along x: with 3, nodes 30 and 0 shared the colour and
 //   the row of node 31, and the error was 8 %): the coupling through the
-//   periodic images of the nodes.
+//   periodic images of the nodes;
+// - 'Preconditioner coupling = contact by iterate' composes the same
+//   Jacobian from the grains' uncorrected one (probed with the per-grain
+//   colours) and the node-local Jacobian C of the contact, bond and wall
+//   corrections: J = M - C (M - J_u). It equals J r of GMRES to the
+//   finite-difference truncation on both scenes (bound 1e-5), and its
+//   V-cycle converges as the coupled one's (bound 0.3).
 
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/solvers/multigrid.h>
@@ -56,14 +62,16 @@ main(int argc, char **argv)
 
   const std::vector<double> r           = pseudo_random(*scene.jacobian[0], 1);
   const std::vector<double> matrix_free = scene.matrix_free(r);
-  for (unsigned int c = 0; c < 2; ++c)
+  for (unsigned int c = 0; c < 3; ++c)
     {
       std::vector<double> Jr, difference(r.size());
       scene.jacobian[c]->vmult(r, Jr);
       for (unsigned int i = 0; i < r.size(); ++i)
         difference[i] = Jr[i] - matrix_free[i];
       const double relative = norm(difference) / norm(matrix_free);
-      deallog << (c == 0 ? "per grain" : "contact")
+      deallog << (c == 0 ? "per grain" :
+                  c == 1 ? "contact" :
+                           "contact by iterate")
               << ": ||J r - (F(x + eps r) - F(x)) / eps|| / ||J r|| "
               << (c == 0 ? "> 0.1: " : "< 1e-5: ")
               << check(c == 0 ? relative > 0.1 : relative < 1e-5) << " ("
@@ -71,7 +79,7 @@ main(int argc, char **argv)
               << std::endl;
     }
 
-  for (unsigned int c = 0; c < 2; ++c)
+  for (unsigned int c = 0; c < 3; ++c)
     {
       const auto   V = gmpm::solvers::geometric_multigrid(*scene.jacobian[c],
                                                         *scene.residual[c],
@@ -79,7 +87,8 @@ main(int argc, char **argv)
       const double factor = convergence_factor(*scene.jacobian[1], *V);
       deallog << "V-cycle of the "
               << (c == 0 ? "per-grain Jacobian on J: factor > 10: " :
-                           "coupled Jacobian on J: factor < 0.3: ")
+                  c == 1 ? "coupled Jacobian on J: factor < 0.3: " :
+                           "by-iterate Jacobian on J: factor < 0.3: ")
               << check(c == 0 ? factor > 10 : factor < 0.3) << " ("
               << std::setprecision(2) << factor << ")" << std::setprecision(6)
               << std::endl;
@@ -90,16 +99,19 @@ main(int argc, char **argv)
   TwoGrains                 blocks("multigrid_02.prm",
                    periodic_blocks_scene() + elastic_material("block", "10e6"),
                    10);
-  std::vector<double>       Jr, difference(blocks.x.size());
   const std::vector<double> q        = pseudo_random(*blocks.jacobian[0], 2);
   const std::vector<double> expected = blocks.matrix_free(q);
-  blocks.jacobian[1]->vmult(q, Jr);
-  for (unsigned int i = 0; i < q.size(); ++i)
-    difference[i] = Jr[i] - expected[i];
-  const double relative = norm(difference) / norm(expected);
-  deallog << "periodic blocks: colours " << blocks.residual[1]->n_colours()
-          << ", contact: ||J r - (F(x + eps r) - F(x)) / eps|| / ||J r|| < "
-             "1e-5: "
-          << check(relative < 1e-5) << " (" << std::setprecision(2) << relative
-          << ")" << std::setprecision(6) << std::endl;
+  for (unsigned int c = 1; c < 3; ++c)
+    {
+      std::vector<double> Jr, difference(blocks.x.size());
+      blocks.jacobian[c]->vmult(q, Jr);
+      for (unsigned int i = 0; i < q.size(); ++i)
+        difference[i] = Jr[i] - expected[i];
+      const double relative = norm(difference) / norm(expected);
+      deallog << "periodic blocks: colours " << blocks.residual[c]->n_colours()
+              << (c == 1 ? ", contact" : ", contact by iterate")
+              << ": ||J r - (F(x + eps r) - F(x)) / eps|| / ||J r|| < 1e-5: "
+              << check(relative < 1e-5) << " (" << std::setprecision(2)
+              << relative << ")" << std::setprecision(6) << std::endl;
+    }
 }

@@ -76,8 +76,8 @@ convergence_factor(const gmpm::solvers::ProbedJacobian &A,
 
 /**
  * A two-grain 2D scene @p text (written to the file @p name) at dt = @p factor 0.25 dx / c of its stiffest
- * material; its residuals (per grain, contact) and probed Jacobians at the
- * predictor.
+ * material; its residuals (per grain, contact, contact by iterate) and
+ * probed Jacobians at the predictor (by iterate: the composed one).
  */
 struct TwoGrains
 {
@@ -91,12 +91,13 @@ struct TwoGrains
                                      StepScene<2>::ContactFields::normals);
     dt = factor * 0.25 * scene->grid.cell_size()[0] / scene->max_wave_speed();
     using Coupling = gmpm::parameters::PreconditionerCoupling;
-    for (const Coupling coupling : {Coupling::per_grain, Coupling::contact})
+    for (const Coupling coupling :
+         {Coupling::per_grain, Coupling::contact, Coupling::contact_by_iterate})
       residual.push_back(std::make_unique<gmpm::ThetaResidual<2>>(
         scene->context, scene->grains, dt, 0.5, coupling));
     x = residual[0]->initial_guess();
     F.resize(x.size());
-    for (unsigned int c = 0; c < 2; ++c)
+    for (unsigned int c = 0; c < 3; ++c)
       {
         std::vector<double> F0(x.size());
         residual[c]->residual(x.data(),
@@ -113,6 +114,19 @@ struct TwoGrains
           scene->prm.implicit_solver.characteristic_velocity,
           MPI_COMM_WORLD));
       }
+    // By iterate: the uncorrected Jacobian composed with the corrections
+    // at x, J = M - C (M - J_u).
+    std::vector<gmpm::solvers::NonlinearSystem::MatrixEntry> C;
+    residual[2]->correction_jacobian(
+      x,
+      scene->prm.implicit_solver.perturbation,
+      scene->prm.implicit_solver.characteristic_velocity,
+      C);
+    std::vector<double> mass(x.size());
+    for (unsigned int i = 0; i < x.size(); ++i)
+      mass[i] = residual[2]->fallback_diagonal(i);
+    jacobian[2] =
+      std::make_unique<gmpm::solvers::ProbedJacobian>(*jacobian[2], C, mass);
   }
 
   /** J r of GMRES: the linearized Newton residual's difference quotient. */

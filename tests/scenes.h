@@ -64,6 +64,28 @@ end
 
 
 /**
+ * A "Materials" subsection with the photoelastic disks of Section 8.4,
+ * "photoelastic": 1900 kg/m^3, bulk modulus 4.786 GPa, shear modulus
+ * 2.893 GPa.
+ */
+inline std::string
+photoelastic_material()
+{
+  return R"(
+subsection Materials
+  subsection Material 1
+    set Name              = photoelastic
+    set Density           = 1900
+    set Elastic constants = bulk and shear
+    set Bulk modulus      = 4.786e9
+    set Shear modulus     = 2.893e9
+  end
+end
+)";
+}
+
+
+/**
  * An "Output" subsection writing to @p directory without progress lines,
  * with the extra entries @p extra.
  */

@@ -31,7 +31,7 @@ namespace gmpm
             if (m.local_element(i) > 0)
               unknowns.push_back({g, i});
         }
-    if (coupling == Coupling::contact)
+    if (coupling != Coupling::per_grain)
       colour_grains();
   }
 
@@ -96,8 +96,15 @@ namespace gmpm
   solvers::NonlinearSystem::Residual
   ThetaResidual<dim>::preconditioned_residual() const
   {
-    return coupling == Coupling::contact ? Residual::linearized :
-                                           Residual::simplified;
+    switch (coupling)
+      {
+        case Coupling::contact:
+          return Residual::linearized;
+        case Coupling::contact_by_iterate:
+          return Residual::uncorrected;
+        default:
+          return Residual::simplified;
+      }
   }
 
 
@@ -149,18 +156,24 @@ namespace gmpm
         .min_volume_ratio;
     if (kind == Residual::newton)
       newton_volume_ratio = volume_ratio;
-    const bool perturbed =
-      kind == Residual::linearized || kind == Residual::simplified;
-    decisions.start(perturbed ? ContactDecisions::Mode::replay :
-                                ContactDecisions::Mode::record);
-    corrected_trial_momentum(context,
-                             theta * dt,
-                             grains,
-                             kind == Residual::newton ?
-                               Evaluation::trial_and_freeze :
-                             kind == Residual::simplified ? Evaluation::frozen :
-                                                            Evaluation::trial,
-                             &decisions);
+    if (kind == Residual::uncorrected)
+      uncorrected_trial_momentum(context, theta * dt, grains);
+    else
+      {
+        const bool perturbed =
+          kind == Residual::linearized || kind == Residual::simplified;
+        decisions.start(perturbed ? ContactDecisions::Mode::replay :
+                                    ContactDecisions::Mode::record);
+        corrected_trial_momentum(context,
+                                 theta * dt,
+                                 grains,
+                                 kind == Residual::newton ?
+                                   Evaluation::trial_and_freeze :
+                                 kind == Residual::simplified ?
+                                   Evaluation::frozen :
+                                   Evaluation::trial,
+                                 &decisions);
+      }
     for (unsigned int j = 0; j < unknowns.size(); ++j)
       {
         GrainField<dim>   &grain = *grains[unknowns[j].grain];
@@ -177,7 +190,9 @@ namespace gmpm
   {
     const Unknown &u = unknowns[j];
     return grains[u.grain]->dof_colour(u.dof) +
-           context.grid.n_node_colours() * dim * grain_class[u.grain];
+           (coupling == Coupling::contact ?
+              context.grid.n_node_colours() * dim * grain_class[u.grain] :
+              0);
   }
 
 
@@ -187,7 +202,8 @@ namespace gmpm
   {
     // With the frozen centre-of-mass velocity (114) grains decouple, so
     // every grain uses the same colours; coupled grains take their class's.
-    return context.grid.n_node_colours() * dim * n_grain_classes;
+    return context.grid.n_node_colours() * dim *
+           (coupling == Coupling::contact ? n_grain_classes : 1);
   }
 
 
@@ -328,7 +344,7 @@ namespace gmpm
                 // With contact coupling, the same node and component of
                 // every other grain that has mass there with g (at a
                 // periodic node, through the image of the node).
-                if (node_grains.empty() ||
+                if (coupling != Coupling::contact ||
                     grains[g]->mass().local_element(dofs[k]) <= 0)
                   continue;
                 const unsigned int node =
@@ -344,6 +360,100 @@ namespace gmpm
                   if (other->grain != g)
                     add(other->grain, other->dof + dofs[k] % dim, col);
               }
+  }
+
+
+  template <int dim>
+  void
+  ThetaResidual<dim>::correction_jacobian(const std::vector<double> &x,
+                                          const double               b,
+                                          const double               v_char,
+                                          std::vector<MatrixEntry>  &entries)
+  {
+    using Evaluation = typename GrainContact<dim>::Evaluation;
+    using Vector     = typename GrainField<dim>::Vector;
+    if (unknown_index.size() != grains.size())
+      number_unknowns();
+    set_trial_velocity(x.data());
+    context.transfer.internal_force(
+      dt, theta, ParticleGridTransfer<dim>::PointUpdate::trial, grains);
+    uncorrected_trial_momentum(context, theta * dt, grains);
+    std::vector<Vector> uncorrected(grains.size()), corrected(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      uncorrected[g] = grains[g]->new_momentum();
+    // The corrections (49)-(55) and the walls on the newton evaluation's
+    // branch: linear in the trial momenta, but for the direction of slip.
+    const auto correct = [&]() {
+      decisions.start(ContactDecisions::Mode::replay);
+      StepReport ledgers;
+      correct_trial_momentum(
+        context, grains, Evaluation::trial, &decisions, ledgers);
+    };
+    correct();
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      corrected[g] = grains[g]->new_momentum();
+
+    // The step: b times the mean |m v~| + v_char m of the unknowns, the
+    // momentum form of Eq. (102).
+    double local[2] = {0, double(unknowns.size())};
+    for (const Unknown &u : unknowns)
+      local[0] += std::abs(uncorrected[u.grain].local_element(u.dof)) +
+                  v_char * grains[u.grain]->mass().local_element(u.dof);
+    double global[2];
+    Utilities::MPI::sum(ArrayView<const double>(local, 2),
+                        context.grid.triangulation().get_communicator(),
+                        ArrayView<double>(global, 2));
+    if (global[1] == 0)
+      return;
+    const double eps = b * global[0] / global[1];
+
+    // The corrections act node by node and grains at one node have
+    // different classes: perturbing one class and component everywhere
+    // gives one column of C per node.
+    const auto by_node = [](const NodeGrain &l, const NodeGrain &r) {
+      return l.node < r.node;
+    };
+    for (unsigned int c = 0; c < n_grain_classes; ++c)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          for (unsigned int g = 0; g < grains.size(); ++g)
+            grains[g]->new_momentum() = uncorrected[g];
+          for (const Unknown &u : unknowns)
+            if (grain_class[u.grain] == c && u.dof % dim == d)
+              grains[u.grain]->new_momentum().local_element(u.dof) += eps;
+          for (auto &grain : grains)
+            grain->new_momentum().update_ghost_values();
+          correct();
+          for (const Unknown &u : unknowns)
+            {
+              const double D =
+                (grains[u.grain]->new_momentum().local_element(u.dof) -
+                 corrected[u.grain].local_element(u.dof)) /
+                eps;
+              if (D == 0)
+                continue;
+              const unsigned int first  = u.dof - u.dof % dim;
+              std::int64_t       column = grain_class[u.grain] == c ?
+                                            unknown_index[u.grain][first + d] :
+                                            -1;
+              if (column < 0)
+                {
+                  const unsigned int node =
+                    grains[u.grain]->local_to_grid()[u.dof] / dim;
+                  const auto group = std::equal_range(node_grains.begin(),
+                                                      node_grains.end(),
+                                                      NodeGrain{node, 0, 0},
+                                                      by_node);
+                  for (auto other = group.first; other != group.second; ++other)
+                    if (grain_class[other->grain] == c)
+                      column = unknown_index[other->grain][other->dof + d];
+                }
+              AssertThrow(column >= 0,
+                          ExcMessage("Internal error: a contact correction "
+                                     "couples unknowns of different nodes."));
+              entries.push_back({unknown_index[u.grain][u.dof], column, D});
+            }
+        }
   }
 
 

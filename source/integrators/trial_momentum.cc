@@ -4,15 +4,12 @@ namespace gmpm
 {
   template <int dim>
   StepReport
-  corrected_trial_momentum(
+  uncorrected_trial_momentum(
     const StepContext<dim>                        &context,
     const double                                   step,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
-    const typename GrainContact<dim>::Evaluation   evaluation,
-    ContactDecisions                              *decisions,
     const StartMomentum                            start)
   {
-    using Evaluation = typename GrainContact<dim>::Evaluation;
     const BodyForce<dim>        &body_force        = context.body_force;
     const PrescribedMotion<dim> &prescribed_motion = context.prescribed_motion;
     StepReport                   report;
@@ -47,7 +44,21 @@ namespace gmpm
           prescribed_motion.impose(g, grain, p1);
         p1.update_ghost_values();
       }
+    return report;
+  }
 
+
+  template <int dim>
+  void
+  correct_trial_momentum(
+    const StepContext<dim>                        &context,
+    std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+    const typename GrainContact<dim>::Evaluation   evaluation,
+    ContactDecisions                              *decisions,
+    StepReport                                    &report)
+  {
+    using Evaluation = typename GrainContact<dim>::Evaluation;
+    const PrescribedMotion<dim> &prescribed_motion = context.prescribed_motion;
     if (context.contact)
       {
         std::unique_ptr<TimerOutput::Scope> scope;
@@ -63,6 +74,22 @@ namespace gmpm
                                             *grains[g],
                                             grains[g]->new_momentum(),
                                             decisions);
+  }
+
+
+  template <int dim>
+  StepReport
+  corrected_trial_momentum(
+    const StepContext<dim>                        &context,
+    const double                                   step,
+    std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+    const typename GrainContact<dim>::Evaluation   evaluation,
+    ContactDecisions                              *decisions,
+    const StartMomentum                            start)
+  {
+    StepReport report =
+      uncorrected_trial_momentum(context, step, grains, start);
+    correct_trial_momentum(context, grains, evaluation, decisions, report);
     return report;
   }
 
@@ -119,6 +146,28 @@ namespace gmpm
                               const GrainContact<3>::Evaluation,
                               ContactDecisions *,
                               const StartMomentum);
+  template StepReport
+  uncorrected_trial_momentum<2>(const StepContext<2> &,
+                                const double,
+                                std::vector<std::unique_ptr<GrainField<2>>> &,
+                                const StartMomentum);
+  template StepReport
+  uncorrected_trial_momentum<3>(const StepContext<3> &,
+                                const double,
+                                std::vector<std::unique_ptr<GrainField<3>>> &,
+                                const StartMomentum);
+  template void
+  correct_trial_momentum<2>(const StepContext<2> &,
+                            std::vector<std::unique_ptr<GrainField<2>>> &,
+                            const GrainContact<2>::Evaluation,
+                            ContactDecisions *,
+                            StepReport &);
+  template void
+  correct_trial_momentum<3>(const StepContext<3> &,
+                            std::vector<std::unique_ptr<GrainField<3>>> &,
+                            const GrainContact<3>::Evaluation,
+                            ContactDecisions *,
+                            StepReport &);
   template double
   gravity_work<2>(const BodyForce<2> &,
                   const PrescribedMotion<2> &,

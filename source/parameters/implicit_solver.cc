@@ -89,7 +89,7 @@ namespace gmpm
                           Patterns::Selection("none|weighted Jacobi|"
                                               "multilevel|"
                                               "algebraic multigrid|geometric "
-                                              "multigrid"),
+                                              "multigrid|direct"),
                           "Right preconditioner of GMRES, Eq. (107), of the "
                           "residual chosen by Preconditioner coupling: none; "
                           "weighted Jacobi sweeps (112) on that residual "
@@ -117,14 +117,20 @@ namespace gmpm
                           "the same probes as weighted Jacobi, and "
                           "converge GMRES in a few iterations at any grid "
                           "size and step; weighted Jacobi is cheaper to "
-                          "build on small grids and short steps. Without a "
+                          "build on small grids and short steps. Or direct: "
+                          "the sparse LU factorization (Amesos KLU) of the "
+                          "Jacobian the multigrids assemble, an exact "
+                          "inverse on the probed branch; its cost grows "
+                          "faster than the unknowns (fill-in) and the matrix "
+                          "is factorized on one rank, so it suits 2D scenes "
+                          "of up to about 1e5 unknowns. Without a "
                           "preconditioner, GMRES barely "
                           "reduces the rows of nodes with tiny mass at grain "
                           "edges.");
         prm.declare_entry(
           "Preconditioner coupling",
           "per grain",
-          Patterns::Selection("per grain|contact"),
+          Patterns::Selection("per grain|contact|contact by iterate"),
           "The operator every preconditioner approximates: per grain, the "
           "simplified residual (114), which corrects each grain on its own "
           "with the centre-of-mass velocities of the Newton iterate frozen "
@@ -136,7 +142,16 @@ namespace gmpm
           "colour class of grains (grains sharing a node get different "
           "classes) separately: 9 dim residual evaluations in 2D (27 dim in "
           "3D) times the number of classes, about 2 for two bodies and up to "
-          "7 for a 2D packing.");
+          "7 for a 2D packing. Contact by iterate (geometric or algebraic "
+          "multigrid only) is the same operator at every Newton iterate: the "
+          "grains' Jacobian without contact and walls is probed as per grain "
+          "(9 dim evaluations in 2D, once per Preconditioner rebuild "
+          "interval), and in every Newton iteration it is composed with the "
+          "Jacobian of the contact and wall corrections on that iterate's "
+          "branch (node by node, for the cost of one transfer), so that a "
+          "contact that closes or opens between iterates does not leave the "
+          "preconditioner on the wrong branch, as it does in granular "
+          "packings under load.");
         prm.declare_entry("Jacobi sweeps",
                           "2",
                           Patterns::Integer(1),
@@ -258,12 +273,24 @@ namespace gmpm
           {"weighted Jacobi", Preconditioner::weighted_jacobi},
           {"multilevel", Preconditioner::multilevel},
           {"algebraic multigrid", Preconditioner::algebraic_multigrid},
-          {"geometric multigrid", Preconditioner::geometric_multigrid}};
+          {"geometric multigrid", Preconditioner::geometric_multigrid},
+          {"direct", Preconditioner::direct}};
         preconditioner = preconditioners.at(preconditioner_name);
+        const std::map<std::string, PreconditionerCoupling> couplings{
+          {"per grain", PreconditionerCoupling::per_grain},
+          {"contact", PreconditionerCoupling::contact},
+          {"contact by iterate", PreconditionerCoupling::contact_by_iterate}};
         preconditioner_coupling =
-          prm.get("Preconditioner coupling") == "contact" ?
-            PreconditionerCoupling::contact :
-            PreconditionerCoupling::per_grain;
+          couplings.at(prm.get("Preconditioner coupling"));
+        check(preconditioner_coupling !=
+                  PreconditionerCoupling::contact_by_iterate ||
+                preconditioner == Preconditioner::geometric_multigrid ||
+                preconditioner == Preconditioner::algebraic_multigrid ||
+                preconditioner == Preconditioner::direct,
+              "Preconditioner coupling",
+              "contact by iterate needs Preconditioner = geometric multigrid, "
+              "algebraic multigrid or direct (it composes an assembled "
+              "matrix).");
         multigrid_levels = prm.get_integer("Multigrid levels");
         check(multigrid_levels >= 2 ||
                 preconditioner != Preconditioner::geometric_multigrid,

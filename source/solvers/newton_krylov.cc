@@ -43,8 +43,11 @@ namespace gmpm
        *  which the coarse levels do not correct, and the coarse levels. */
       std::vector<bool>             fixed;
       std::unique_ptr<CoarseLevels> coarse;
-      /** Multigrid: the probed Jacobian and the hierarchy built on it. */
+      /** Multigrid: the probed Jacobian and the hierarchy built on it
+       *  (with contact coupling by iterate, on the Jacobian composed from
+       *  the probed uncorrected one at the Newton iterate). */
       std::unique_ptr<ProbedJacobian>  jacobian;
+      std::unique_ptr<ProbedJacobian>  composed;
       std::unique_ptr<Epetra_Operator> multigrid;
     };
 
@@ -162,6 +165,16 @@ namespace gmpm
         coarse_levels(const unsigned int n_levels) override
         {
           return system.coarse_levels(n_levels);
+        }
+        /** Counted as one evaluation: its transfer. */
+        void
+        correction_jacobian(const std::vector<double> &x,
+                            const double               b,
+                            const double               v_char,
+                            std::vector<MatrixEntry>  &entries) override
+        {
+          system.correction_jacobian(x, b, v_char, entries);
+          ++evaluations;
         }
 
         unsigned int evaluations = 0;
@@ -398,6 +411,7 @@ namespace gmpm
               state.valid = true;
               ++state.builds;
             }
+          refresh();
           return true;
         }
 
@@ -415,6 +429,11 @@ namespace gmpm
         /** Whether ApplyInverse() evaluates the preconditioned residual. */
         virtual bool
         applies_residual() const = 0;
+
+        /** What is redone at every Newton iterate, after a build if any. */
+        virtual void
+        refresh()
+        {}
 
         std::vector<double>        base_x, base_F;
         PreconditionerState::Data &state;
@@ -538,6 +557,31 @@ namespace gmpm
           return false;
         }
 
+        /** Whether the probed Jacobian is the uncorrected one, composed
+         *  with the corrections at every iterate. */
+        bool
+        by_iterate() const
+        {
+          return residual.system.preconditioned_residual() == Kind::uncorrected;
+        }
+
+        std::unique_ptr<Epetra_Operator>
+        hierarchy(const ProbedJacobian &jacobian) const
+        {
+          switch (parameters.preconditioner)
+            {
+              case parameters::Preconditioner::algebraic_multigrid:
+                return algebraic_multigrid(jacobian, residual.system);
+              case parameters::Preconditioner::direct:
+                // One level: the coarsest solve of the V-cycle, on J itself.
+                return geometric_multigrid(jacobian, residual.system, 1);
+              default:
+                return geometric_multigrid(jacobian,
+                                           residual.system,
+                                           parameters.multigrid_levels);
+            }
+        }
+
         void
         build() override
         {
@@ -549,13 +593,29 @@ namespace gmpm
                                              parameters.perturbation,
                                              parameters.characteristic_velocity,
                                              communicator);
-          state.multigrid =
-            parameters.preconditioner ==
-                parameters::Preconditioner::algebraic_multigrid ?
-              algebraic_multigrid(*state.jacobian, residual.system) :
-              geometric_multigrid(*state.jacobian,
-                                  residual.system,
-                                  parameters.multigrid_levels);
+          if (!by_iterate())
+            state.multigrid = hierarchy(*state.jacobian);
+        }
+
+        /** J = M - C (M - J_u) with C on the iterate's branch. */
+        void
+        refresh() override
+        {
+          if (!by_iterate())
+            return;
+          std::vector<NonlinearSystem::MatrixEntry> correction;
+          residual.system.correction_jacobian(
+            base_x,
+            parameters.perturbation,
+            parameters.characteristic_velocity,
+            correction);
+          std::vector<double> mass(base_x.size());
+          for (unsigned int i = 0; i < mass.size(); ++i)
+            mass[i] = residual.system.fallback_diagonal(i);
+          state.multigrid.reset();
+          state.composed =
+            std::make_unique<ProbedJacobian>(*state.jacobian, correction, mass);
+          state.multigrid = hierarchy(*state.composed);
         }
       };
     } // namespace

@@ -3,6 +3,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <EpetraExt_MatrixMatrix.h>
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_Map.h>
 #include <Epetra_MpiComm.h>
@@ -143,6 +144,59 @@ namespace gmpm
           AssertThrow(ierr >= 0, dealii::ExcInternalError());
         }
       jacobian->FillComplete();
+    }
+
+
+    ProbedJacobian::ProbedJacobian(
+      const ProbedJacobian                            &uncorrected,
+      const std::vector<NonlinearSystem::MatrixEntry> &correction,
+      const std::vector<double>                       &mass)
+      : comm(std::make_unique<Epetra_MpiComm>(*uncorrected.comm))
+      , map(std::make_unique<Epetra_Map>(*uncorrected.map))
+    {
+      const int n     = map->NumMyElements();
+      const int first = map->MinMyGID();
+      AssertThrow(int(mass.size()) == n, dealii::ExcInternalError());
+      const auto diagonal_matrix = [&](const std::vector<double> &d) {
+        auto D = std::make_unique<Epetra_CrsMatrix>(Copy, *map, 1, true);
+        for (int i = 0; i < n; ++i)
+          {
+            int gid = first + i;
+            D->InsertGlobalValues(gid, 1, &d[i], &gid);
+          }
+        D->FillComplete();
+        return D;
+      };
+      const std::unique_ptr<Epetra_CrsMatrix> M = diagonal_matrix(mass);
+
+      // B = M - J_u.
+      Epetra_CrsMatrix *B = nullptr;
+      EpetraExt::MatrixMatrix::Add(
+        *M, false, 1., uncorrected.matrix(), false, -1., B);
+      B->FillComplete();
+      const std::unique_ptr<Epetra_CrsMatrix> B_owner(B);
+
+      std::vector<int> per_row(n, 0);
+      for (const auto &e : correction)
+        {
+          AssertThrow(e.row >= first && e.row < first + n,
+                      dealii::ExcInternalError());
+          ++per_row[e.row - first];
+        }
+      Epetra_CrsMatrix C(Copy, *map, per_row.data());
+      for (const auto &e : correction)
+        {
+          int col = int(e.column);
+          C.InsertGlobalValues(int(e.row), 1, &e.value, &col);
+        }
+      C.FillComplete(*map, *map);
+
+      Epetra_CrsMatrix CB(Copy, *map, 0);
+      EpetraExt::MatrixMatrix::Multiply(C, false, *B, false, CB);
+      Epetra_CrsMatrix *J = nullptr;
+      EpetraExt::MatrixMatrix::Add(*M, false, 1., CB, false, -1., J);
+      J->FillComplete();
+      jacobian.reset(J);
     }
 
 

@@ -16,6 +16,18 @@ namespace gmpm
     }
 
 
+    void
+    NonlinearSystem::correction_jacobian(const std::vector<double> &,
+                                         const double,
+                                         const double,
+                                         std::vector<MatrixEntry> &)
+    {
+      AssertThrow(false,
+                  dealii::ExcMessage("Internal error: this system has no "
+                                     "correction Jacobian."));
+    }
+
+
     double
     finite_difference_step(const std::vector<double> &x,
                            const std::vector<double> &r,

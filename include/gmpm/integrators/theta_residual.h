@@ -59,7 +59,8 @@ namespace gmpm
                   const double            theta,
                   const Coupling          coupling = Coupling::per_grain);
 
-    /** Simplified per grain, linearized with contact coupling. */
+    /** Simplified per grain, linearized with contact coupling,
+     *  uncorrected with contact coupling by iterate. */
     Residual
     preconditioned_residual() const override;
 
@@ -103,6 +104,19 @@ namespace gmpm
     jacobian_entries(const unsigned int        c,
                      const double             *difference,
                      std::vector<MatrixEntry> &entries) override;
+
+    /**
+     * C at @p x by one internal force (the transfer at @p x) and, per
+     * grain class and velocity component, one application of the contact
+     * and wall corrections to the trial momenta perturbed at the unknowns
+     * of that class and component, on the branch of the last newton
+     * evaluation. The classes are those of contact coupling.
+     */
+    void
+    correction_jacobian(const std::vector<double> &x,
+                        const double               b,
+                        const double               v_char,
+                        std::vector<MatrixEntry>  &entries) override;
 
     /**
      * CoarseParticleLevels from the committed points (their stress and
@@ -171,9 +185,10 @@ namespace gmpm
     const Coupling          coupling;
     std::vector<Unknown>    unknowns;
     /**
-     * Per grain, its colour class for the probing: 0 for all without
-     * contact coupling; with it, grains that have mass at a common node
-     * get different classes (greedy, in the order of the grains).
+     * Per grain, its colour class for the probing: 0 for all per grain;
+     * with contact coupling (and for C of contact by iterate), grains that have
+     * mass at a common node get different classes (greedy, in the order of the
+     * grains).
      */
     std::vector<unsigned int> grain_class;
     unsigned int              n_grain_classes = 1;
@@ -186,7 +201,7 @@ namespace gmpm
       unsigned int dof;
     };
     /**
-     * With contact coupling, every node where a grain with unknowns has
+     * With either contact coupling, every node where a grain with unknowns has
      * mass, owned or ghost, sorted by grid-local node and grain.
      */
     std::vector<NodeGrain> node_grains;

@@ -55,6 +55,33 @@ namespace gmpm
     const StartMomentum start = StartMomentum::transferred);
 
   /**
+   * The first half of corrected_trial_momentum(): the trial momentum m v~
+   * before the contact and wall corrections (ghosts up to date). Returns
+   * the damping ledger.
+   */
+  template <int dim>
+  StepReport
+  uncorrected_trial_momentum(
+    const StepContext<dim>                        &context,
+    const double                                   step,
+    std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+    const StartMomentum start = StartMomentum::transferred);
+
+  /**
+   * The second half of corrected_trial_momentum(): the contact and wall
+   * corrections of the trial momenta that new_momentum() holds (ghosts up
+   * to date), with their ledgers added to @p report.
+   */
+  template <int dim>
+  void
+  correct_trial_momentum(
+    const StepContext<dim>                        &context,
+    std::vector<std::unique_ptr<GrainField<dim>>> &grains,
+    const typename GrainContact<dim>::Evaluation   evaluation,
+    ContactDecisions                              *decisions,
+    StepReport                                    &report);
+
+  /**
    * The work of gravity in a step, g . sum_g D_g over the grains that are
    * not driven, with D_g = @p mass_displacement[g] = sum_p m_p dx_p of the
    * grain's points (ParticleGridTransfer::TransferEnergy).

@@ -37,7 +37,12 @@ namespace gmpm
        * Galerkin geometric multigrid on the probed Jacobian: levels of
        * twice the grid spacing, bilinear prolongation, weighted Jacobi.
        */
-      geometric_multigrid
+      geometric_multigrid,
+      /**
+       * Sparse LU (Amesos KLU) of the probed Jacobian: exact on the probed
+       * branch.
+       */
+      direct
     };
 
     /** How far along the Newton direction each iterate goes (NOX). */
@@ -68,7 +73,13 @@ namespace gmpm
        * that share a node stay coupled there through the centre-of-mass
        * velocity (50), bonded grains move together.
        */
-      contact
+      contact,
+      /**
+       * As contact, recomposed at every Newton iterate: the grains'
+       * Jacobian without contact and walls (probed per rebuild interval)
+       * times the Jacobian of the corrections on the iterate's branch.
+       */
+      contact_by_iterate
     };
 
     /**

@@ -71,7 +71,8 @@ namespace gmpm
      * after the coarse correction on each level (lambda_max by power
      * iteration) and a direct solve (Amesos KLU) on the coarsest.
      * Coarsening stops at @p max_levels levels or when the coarsest level
-     * has at most 500 unknowns. Nothing in it depends on the partition, so
+     * has at most 500 unknowns (@p max_levels = 1: the direct solve of the
+     * whole Jacobian). Nothing in it depends on the partition, so
      * 1 and N ranks give the same V-cycle to round-off. Collective.
      */
     std::unique_ptr<Epetra_Operator>

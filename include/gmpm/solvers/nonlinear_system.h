@@ -53,7 +53,14 @@ namespace gmpm
          * velocities of the point of the last newton evaluation, on its
          * branch (for the preconditioner).
          */
-        simplified
+        simplified,
+        /**
+         * F without the contact and wall corrections: the grains' trial
+         * momenta alone, grain by grain. With correction_jacobian() it
+         * gives the Jacobian of the Newton residual on the branch of any
+         * iterate (J = M - C (M - J_u), M the lumped mass).
+         */
+        uncorrected
       };
 
       /**
@@ -151,6 +158,23 @@ namespace gmpm
       jacobian_entries(const unsigned int        c,
                        const double             *difference,
                        std::vector<MatrixEntry> &entries) = 0;
+
+      /**
+       * The entries of C, the Jacobian of the contact and wall corrections
+       * with respect to the trial momenta, at @p x on the branch of the
+       * last newton evaluation (which must have been at @p x): the
+       * corrections act node by node, so C couples the unknowns of one
+       * node only (of every grain there). Each row of a local unknown gets
+       * every nonzero entry (the identity where nothing is corrected; no
+       * entry where a wall fixes the momentum). @p b and @p v_char set the
+       * finite-difference step as in finite_difference_step(). Only for a
+       * system whose preconditioned_residual() is uncorrected. Collective.
+       */
+      virtual void
+      correction_jacobian(const std::vector<double> &x,
+                          const double               b,
+                          const double               v_char,
+                          std::vector<MatrixEntry>  &entries);
 
       /**
        * The coarse levels of the multilevel preconditioner (Section 7.2)

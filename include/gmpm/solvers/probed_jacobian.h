@@ -41,6 +41,17 @@ namespace gmpm
                      const double               v_char,
                      const MPI_Comm             communicator);
 
+      /**
+       * The Jacobian of the Newton residual on an iterate's branch from that
+       * of the uncorrected residual: J = M - C (M - @p uncorrected), with M
+       * = diag(@p mass) on the local unknowns and C given by @p correction
+       * (NonlinearSystem::correction_jacobian(), rows local). Collective.
+       */
+      ProbedJacobian(
+        const ProbedJacobian                            &uncorrected,
+        const std::vector<NonlinearSystem::MatrixEntry> &correction,
+        const std::vector<double>                       &mass);
+
       ~ProbedJacobian();
 
       /** @p dst = J~ @p src on the local unknowns. Collective. */
