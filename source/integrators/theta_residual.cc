@@ -347,19 +347,27 @@ namespace gmpm
                 if (coupling != Coupling::contact ||
                     grains[g]->mass().local_element(dofs[k]) <= 0)
                   continue;
-                const unsigned int node =
-                  grains[g]->local_to_grid()[dofs[k]] / dim;
                 const auto group =
-                  std::equal_range(node_grains.begin(),
-                                   node_grains.end(),
-                                   NodeGrain{node, 0, 0},
-                                   [](const NodeGrain &a, const NodeGrain &b) {
-                                     return a.node < b.node;
-                                   });
+                  grains_at_node(grains[g]->local_to_grid()[dofs[k]] / dim);
                 for (auto other = group.first; other != group.second; ++other)
                   if (other->grain != g)
                     add(other->grain, other->dof + dofs[k] % dim, col);
               }
+  }
+
+
+  template <int dim>
+  auto
+  ThetaResidual<dim>::grains_at_node(const unsigned int node) const
+    -> std::pair<typename std::vector<NodeGrain>::const_iterator,
+                 typename std::vector<NodeGrain>::const_iterator>
+  {
+    return std::equal_range(node_grains.begin(),
+                            node_grains.end(),
+                            NodeGrain{node, 0, 0},
+                            [](const NodeGrain &a, const NodeGrain &b) {
+                              return a.node < b.node;
+                            });
   }
 
 
@@ -409,10 +417,7 @@ namespace gmpm
 
     // The corrections act node by node and grains at one node have
     // different classes: perturbing one class and component everywhere
-    // gives one column of C per node.
-    const auto by_node = [](const NodeGrain &l, const NodeGrain &r) {
-      return l.node < r.node;
-    };
+    // gives one column of C per node, that of the node's grain of class c.
     for (unsigned int c = 0; c < n_grain_classes; ++c)
       for (unsigned int d = 0; d < dim; ++d)
         {
@@ -432,22 +437,12 @@ namespace gmpm
                 eps;
               if (D == 0)
                 continue;
-              const unsigned int first  = u.dof - u.dof % dim;
-              std::int64_t       column = grain_class[u.grain] == c ?
-                                            unknown_index[u.grain][first + d] :
-                                            -1;
-              if (column < 0)
-                {
-                  const unsigned int node =
-                    grains[u.grain]->local_to_grid()[u.dof] / dim;
-                  const auto group = std::equal_range(node_grains.begin(),
-                                                      node_grains.end(),
-                                                      NodeGrain{node, 0, 0},
-                                                      by_node);
-                  for (auto other = group.first; other != group.second; ++other)
-                    if (grain_class[other->grain] == c)
-                      column = unknown_index[other->grain][other->dof + d];
-                }
+              std::int64_t column = -1;
+              const auto   group =
+                grains_at_node(grains[u.grain]->local_to_grid()[u.dof] / dim);
+              for (auto other = group.first; other != group.second; ++other)
+                if (grain_class[other->grain] == c)
+                  column = unknown_index[other->grain][other->dof + d];
               AssertThrow(column >= 0,
                           ExcMessage("Internal error: a contact correction "
                                      "couples unknowns of different nodes."));

@@ -143,7 +143,7 @@ namespace gmpm
           "classes) separately: 9 dim residual evaluations in 2D (27 dim in "
           "3D) times the number of classes, about 2 for two bodies and up to "
           "7 for a 2D packing. Contact by iterate (geometric or algebraic "
-          "multigrid only) is the same operator at every Newton iterate: the "
+          "multigrid or direct only) is the same operator at every Newton iterate: the "
           "grains' Jacobian without contact and walls is probed as per grain "
           "(9 dim evaluations in 2D, once per Preconditioner rebuild "
           "interval), and in every Newton iteration it is composed with the "

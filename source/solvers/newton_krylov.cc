@@ -597,7 +597,8 @@ namespace gmpm
             state.multigrid = hierarchy(*state.jacobian);
         }
 
-        /** J = M - C (M - J_u) with C on the iterate's branch. */
+        /** J = M - C (M - J_u), the derivative of Eq. (105), with C on the
+         *  iterate's branch. */
         void
         refresh() override
         {

@@ -169,7 +169,8 @@ namespace gmpm
       };
       const std::unique_ptr<Epetra_CrsMatrix> M = diagonal_matrix(mass);
 
-      // B = M - J_u.
+      // The Jacobian of the Newton residual (105) on the branch of C:
+      // F = M v - C p(v) with p = M v - F_u, so J = M - C B, B = M - J_u.
       Epetra_CrsMatrix *B = nullptr;
       EpetraExt::MatrixMatrix::Add(
         *M, false, 1., uncorrected.matrix(), false, -1., B);

@@ -206,6 +206,11 @@ namespace gmpm
      */
     std::vector<NodeGrain> node_grains;
 
+    /** The entries of node_grains at grid-local node @p node. */
+    std::pair<typename std::vector<NodeGrain>::const_iterator,
+              typename std::vector<NodeGrain>::const_iterator>
+    grains_at_node(const unsigned int node) const;
+
     /** Fill grain_class for contact coupling. Collective. */
     void
     colour_grains();
