@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Energy lost in a glancing elastic collision (issue 11, item 4).
 
-    python3 benchmarks/contact_energy.py [--shape-functions linear,uGIMP] [cells ...]
+    python3 benchmarks/contact_energy.py [--shape-functions linear,uGIMP]
+        [--volume-weighting-times 0.25] [cells ...]
 
 Two elastic disks (E = 100 kPa, nu = 0.3, rho = 1000 kg/m^3, so c_P is
 about 12 m/s) of radii 0.15 m and 0.1 m approach at 1 m/s with an offset
@@ -16,7 +17,9 @@ energy after the disks have separated, relative to the start (the last
 row with no contact node and no wall node, before any wall contact),
 with the ledger's split of the loss: normal contact work, lumped mass,
 theta and leapfrog terms (relative to E0), and the wall time; for each of
---shape-functions ('Geometry/Shape functions', default linear).
+--shape-functions ('Geometry/Shape functions', default linear) and, with
+volume weighting, each of --volume-weighting-times ('Contact/Volume
+weighting time', default 0).
 
 Runs build/gmpm (or $GMPM_BUILD_DIR/gmpm) in output/contact_energy/.
 """
@@ -73,6 +76,7 @@ subsection Implicit solver
 end
 subsection Contact
   set Volume weighting = {weighting}
+  set Volume weighting time = {tau}
   set Contact detection = {detection}
 end
 subsection Output
@@ -82,14 +86,14 @@ end
 """
 
 
-def run(n, integrator, weighting, detection, shapes):
-    name = "%s_%d_%s_%s_%s" % (integrator, n, "vw" if weighting == "true" else "novw",
+def run(n, integrator, weighting, tau, detection, shapes):
+    name = "%s_%d_%s_%s_%s" % (integrator, n, "vw%g" % tau if weighting == "true" else "novw",
                                detection.replace(" ", "_"), shapes)
     directory = os.path.join(OUT, name)
     os.makedirs(OUT, exist_ok=True)
     prm = os.path.join(OUT, name + ".prm")
     with open(prm, "w") as f:
-        f.write(SCENE.format(n=n, integrator=integrator, weighting=weighting,
+        f.write(SCENE.format(n=n, integrator=integrator, weighting=weighting, tau=tau,
                              detection=detection, directory=directory, shapes=shapes))
     start = time.time()
     subprocess.run([GMPM, prm], check=True, stdout=subprocess.DEVNULL)
@@ -110,16 +114,19 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--shape-functions", default="linear",
                         help="comma-separated values of Geometry/Shape functions")
+    parser.add_argument("--volume-weighting-times", default="0",
+                        help="comma-separated values of Contact/Volume weighting time")
     parser.add_argument("cells", type=int, nargs="*", default=[40, 80, 160])
     args = parser.parse_args()
     print("glancing elastic collision: (E - E0)/E0 after separation; ledger terms / E0: "
           "normal work, lumped mass, theta, leapfrog; wall time")
     for shapes in args.shape_functions.split(","):
         for integrator in ("explicit", "implicit"):
-            for weighting in ("true", "false"):
+            weightings = [("true", float(t)) for t in args.volume_weighting_times.split(",")]
+            for weighting, tau in weightings + [("false", 0.)]:
                 for detection in ("shared node", "gap"):
                     for n in args.cells:
-                        name, result = run(n, integrator, weighting, detection, shapes)
+                        name, result = run(n, integrator, weighting, tau, detection, shapes)
                         if result is None:
                             print("  %-34s did not separate before a wall" % name)
                             continue

@@ -8,10 +8,12 @@ deposited disks, to 0.2 ms (0.25 % strain, 54 crossings). --end-time
 both schemes now become unstable at the contacts (see the scenes' headers).
 
     python3 benchmarks/slow_compaction.py [column|granular]
-        [--factors 10,100,1000] [--thetas 0.5,1] [--end-time T] [--bins 20]
+        [--alphas 0.25] [--factors 10,100,1000] [--thetas 0.5,1] [--end-time T]
+        [--bins 20]
         [--reference DIR] [--jobs 2] [--set 'Geometry/Shape functions=uGIMP' ...]
+        [--forces]
 
-Runs the explicit scheme at alpha = 0.25 and the implicit scheme (the
+Runs the explicit scheme at each alpha of --alphas and the implicit scheme (the
 scene's solver settings: geometric multigrid on the contact-coupled
 operator) at theta in --thetas and dt = k dt_exp for each k of --factors,
 and a reference: explicit at alpha = 0.1 (column: 34 000 steps, 3 min on
@@ -24,7 +26,8 @@ impulse, so that runs with different steps compare), error = max over the
 intervals |F - F_ref| / max |F_ref|; and the final mean pressure
 -(sigma_xx + sigma_yy) / 2 of every disk, error = max over the disks
 |p - p_ref| / max |p_ref|. Speed: wall time of the time loop (from gmpm's
-particle-steps/s) and its ratio to the explicit run at alpha = 0.25.
+particle-steps/s) and its ratio to the first explicit run (alpha = 0.25 by
+default).
 Builds with scripts/build.sh into $GMPM_BUILD_DIR (default build/).
 """
 import argparse
@@ -66,6 +69,9 @@ def quantities(directory, edges, piston_grain):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("scene", nargs="?", default="column", choices=sorted(SCENES))
+    parser.add_argument("--alphas", default="0.25",
+                        help="CFL numbers of the explicit runs; the speed-up is "
+                        "against the first")
     parser.add_argument("--factors", default="10,100,1000")
     parser.add_argument("--thetas", default="0.5,1")
     parser.add_argument("--end-time", type=float, default=None,
@@ -76,6 +82,8 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--set", action="append", default=[],
                         help="override an entry in every run: 'path/entry=value'")
+    parser.add_argument("--forces", action="store_true",
+                        help="also print every run's piston force per interval")
     args = parser.parse_args()
     gmpm = build_gmpm()
     scene_file, piston_grain = SCENES[args.scene]
@@ -93,7 +101,8 @@ def main():
         return scene + ("\nsubsection Implicit solver\n  set Theta = %g\n"
                         "  set Maximum time step factor = %g\nend\n" % (theta, factor))
 
-    runs = [("explicit alpha = 0.25", explicit(0.25))]
+    runs = [("explicit alpha = %g" % float(a), explicit(float(a)))
+            for a in args.alphas.split(",")]
     for theta in [float(t) for t in args.thetas.split(",")]:
         runs += [("theta = %g, %g dt_exp" % (theta, float(k)), implicit(theta, float(k)))
                  for k in args.factors.split(",")]
@@ -142,6 +151,8 @@ def main():
                 np.max(np.abs(f - f_ref)) / np.max(np.abs(f_ref)),
                 np.max(np.abs(p - p_ref)) / np.max(np.abs(p_ref)),
                 baseline / r["seconds"] if baseline else float("nan")))
+            if args.forces:
+                print("  " + " ".join("%.0f" % x for x in f))
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ debug_tests=(shape_functions_01 transfer_01 footprint_01 theta_residual_01
   multigrid_01 multigrid_02 periodic_01 output_errors_01 nonfinite_01
   bad_input_02
   stress_diagnostics_01 stress_diagnostics_02 explicit_ledger_01 free_flight_01
-  contact_01
+  contact_01 volume_weighting_01
   implicit_options_01 implicit_momentum_01 bonded_bar_01
   shear_cell_01 plasticity_01 output_format_01 energy_attribution_01
   unused_material_01 implicit_rebuild_01 coarse_particles_01 coarse_particles_02

@@ -1,19 +1,20 @@
 // Slow compaction at a coarse resolution (issue 13): prm/slow_compaction.prm
 // (five elastic disks under a piston at 0.1 m/s, ramped over 10 us, to
-// 0.5 ms, about 21 P-wave crossings of the column) on a grid of twice the
-// spacing (18 x 88 cells, disks 16 cells across), explicit at alpha = 0.25
-// and implicit theta = 1/2 at 100 dt_exp (steps of 7.3 us, a third of a
-// crossing). The piston force (grain 6, contact_force_y) still carries the
-// stress waves the contacts excite, so its value at the last step is a
-// phase of them (measured 28.3 kN/m explicit, 26.0 implicit); the final
-// force compared is its time average (trapezoidal) over the last fifth of
-// the run, 100 us or four crossings. Measured relative differences for
-// other windows: last tenth 1.2 % (7 implicit samples of the waves), last
-// 30 % 1.5 %, last half 0.64 % (the load rises through the window, and the
-// implicit force curve is 2.4-4.3 % off in places at 100 dt_exp,
-// benchmarks/slow_compaction.py), whole run 2.4 %. Checked: both runs reach
-// the end, the implicit one with every step converged and no halving, and
-// the final forces agree within 2 % (measured 0.63 %).
+// 0.5 ms, about 21 P-wave crossings of the column; volume weighting relaxed
+// over tau_V = 0.25 dx / c) on a grid of twice the spacing (18 x 88 cells,
+// disks 16 cells across), explicit at alpha = 0.25 and implicit theta = 1/2
+// at 100 dt_exp (steps of 7.3 us, a third of a crossing), with the
+// preconditioner recomposed at every Newton iterate and applied exactly
+// (contact by iterate, direct: the scene's geometric multigrid, capped at
+// 20 GMRES iterations, halves dt 6 times at this step, where the contact
+// corrections are nearly full). The piston force (grain 6,
+// contact_force_y) still carries the stress waves the contacts excite, so
+// its value at the last step is a phase of them; the final force compared
+// is its time average (trapezoidal) over the last fifth of the run, 100 us
+// or four crossings. Checked: both runs reach the end, the implicit one
+// with every step converged and no halving, and the final forces agree
+// within 1 % (measured 0.21 %; 0.63 % with the paper's volume weighting,
+// tau_V = 0).
 
 #include "run_scene.h"
 #include "scenes.h"
@@ -50,6 +51,8 @@ end
 subsection Implicit solver
   set Theta                    = 0.5
   set Maximum time step factor = 100
+  set Preconditioner           = direct
+  set Preconditioner coupling  = contact by iterate
 end
 )" +
         output_section(name,
@@ -107,6 +110,6 @@ main(int argc, char **argv)
   deallog << std::setprecision(5) << "final piston force (mean over the last "
           << "fifth): explicit " << F_explicit << " N/m, implicit "
           << F_implicit << " N/m, relative difference " << std::setprecision(2)
-          << difference << ", within 2 %: " << check(difference < 0.02)
+          << difference << ", within 1 %: " << check(difference < 0.01)
           << std::endl;
 }

@@ -47,10 +47,13 @@ struct StepScene
                prm.boundary.wall_sides())
     , prescribed(prm.grains)
     , contact(prm.grains.grains.size() > 1 ?
-                std::make_unique<gmpm::GrainContact<dim>>(grid_nodes,
-                                                          prm.contact,
-                                                          prm.grain_material,
-                                                          prescribed) :
+                std::make_unique<gmpm::GrainContact<dim>>(
+                  grid_nodes,
+                  prm.contact,
+                  prm.grain_material,
+                  prescribed,
+                  prm.contact.volume_weighting_time * grid.min_cell_size() /
+                    gmpm::max_wave_speed(materials, prm.grain_material)) :
                 nullptr)
     , walls(prm.boundary)
     , timer(std::cout,

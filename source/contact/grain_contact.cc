@@ -13,11 +13,13 @@ namespace gmpm
     const GridNodes<dim>            &grid_nodes,
     const parameters::Contact       &parameters,
     const std::vector<unsigned int> &grain_material,
-    const PrescribedMotion<dim>     &prescribed_motion)
+    const PrescribedMotion<dim>     &prescribed_motion,
+    const double                     relaxation_time)
     : grid_nodes(grid_nodes)
     , parameters(parameters)
     , grain_material(grain_material)
     , prescribed_motion(prescribed_motion)
+    , relaxation_time(relaxation_time)
     , bonding(parameters.bonding())
     , grains_at_node((grid_nodes.partitioner().locally_owned_size() +
                       grid_nodes.partitioner().n_ghost_indices()) /
@@ -29,9 +31,11 @@ namespace gmpm
   template <int dim>
   ContactLedger
   GrainContact<dim>::apply(Grains           &grains,
+                           const double      correction_time,
                            const Evaluation  evaluation,
                            ContactDecisions *decisions)
   {
+    this->correction_time = correction_time;
     find_contact_nodes(grains);
     if (bonding && !bonds_formed)
       form_bonds();
@@ -157,13 +161,19 @@ namespace gmpm
         AssertThrow(group_index < frozen_velocity.size(), ExcInternalError());
         g.v_cm = frozen_velocity[group_index];
       }
-    g.V_f = 1.;
+    g.weight = 1.;
     if (parameters.volume_weighting)
       {
-        g.V_f = volume / grid_nodes.node_volume().local_element(
-                           entries[begin].node * dim); // Eq. (55)
+        double V_f = volume / grid_nodes.node_volume().local_element(
+                                entries[begin].node * dim); // Eq. (55)
         if (!parameters.overlap_repulsion)
-          g.V_f = std::min(g.V_f, 1.);
+          V_f = std::min(V_f, 1.);
+        // Backward Euler over s of d(approach)/dt = -V_f / ((1 - V_f) tau_V)
+        // times the approach; V_f itself when s = tau_V.
+        g.weight = (relaxation_time == 0 || V_f == 1.) ?
+                     V_f :
+                     V_f * correction_time /
+                       ((1. - V_f) * relaxation_time + V_f * correction_time);
       }
   }
 
@@ -210,7 +220,7 @@ namespace gmpm
         if (!decide(decisions, q_n > 0)) // Eq. (49)
           continue;
         corrected   = true;
-        l.dp_normal = -g.V_f * q_n * n_g; // Eq. (51)
+        l.dp_normal = -g.weight * q_n * n_g; // Eq. (51)
 
         unsigned int other = (k == 0) ? 1 : 0;
         for (unsigned int h = 0; h < n; ++h)
@@ -221,7 +231,7 @@ namespace gmpm
                              [grain_material[entries[g.begin + other].grain]];
         if (mu > 0)
           l.dp_friction =
-            coulomb_friction(q - q_n * n_g, mu * g.V_f * q_n, decisions);
+            coulomb_friction(q - q_n * n_g, mu * g.weight * q_n, decisions);
       }
     return corrected;
   }

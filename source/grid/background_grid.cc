@@ -214,6 +214,17 @@ namespace gmpm
 
   template <int dim>
   double
+  BackgroundGrid<dim>::min_cell_size() const
+  {
+    double dx = h[0];
+    for (unsigned int d = 1; d < dim; ++d)
+      dx = std::min(dx, h[d]);
+    return dx;
+  }
+
+
+  template <int dim>
+  double
   BackgroundGrid<dim>::cell_volume() const
   {
     double v = 1;

@@ -34,10 +34,14 @@ namespace gmpm
     // (46). The points still take v^1 - v^0 of the unconstrained v^0 (43),
     // so they receive every correction of the step.
     // With 'transferred' (Eq. (46) read literally) v^0 is used as it is.
+    // The constraint on v^0 stands for no time: with a volume-weighting
+    // relaxation time only the final correction, over dt, removes a part
+    // of the approach where V_f < 1 (GrainContact::apply()).
     context.set_time(time);
     StepReport start;
     if (stress_velocity == parameters::ExplicitStressVelocity::constrained)
-      start = corrected_trial_momentum(context, 0., grains, Evaluation::start);
+      start =
+        corrected_trial_momentum(context, 0., 0., grains, Evaluation::start);
     else
       for (auto &grain : grains)
         grain->new_momentum() = grain->momentum();
@@ -57,6 +61,7 @@ namespace gmpm
                               grains);
 
     StepReport report = corrected_trial_momentum(context,
+                                                 dt,
                                                  dt,
                                                  grains,
                                                  Evaluation::final,

@@ -166,6 +166,7 @@ namespace gmpm
                                     ContactDecisions::Mode::record);
         corrected_trial_momentum(context,
                                  theta * dt,
+                                 theta * dt,
                                  grains,
                                  kind == Residual::newton ?
                                    Evaluation::trial_and_freeze :
@@ -395,7 +396,7 @@ namespace gmpm
       decisions.start(ContactDecisions::Mode::replay);
       StepReport ledgers;
       correct_trial_momentum(
-        context, grains, Evaluation::trial, &decisions, ledgers);
+        context, theta * dt, grains, Evaluation::trial, &decisions, ledgers);
     };
     correct();
     for (unsigned int g = 0; g < grains.size(); ++g)
@@ -570,8 +571,12 @@ namespace gmpm
     set_trial_velocity(x.data());
     const auto work = context.transfer.internal_force(
       dt, theta, ParticleGridTransfer<dim>::PointUpdate::commit, grains);
-    StepReport report = corrected_trial_momentum(
-      context, theta * dt, grains, GrainContact<dim>::Evaluation::final);
+    StepReport report =
+      corrected_trial_momentum(context,
+                               theta * dt,
+                               theta * dt,
+                               grains,
+                               GrainContact<dim>::Evaluation::final);
     // Corrections of the momentum at n + theta: over the step, 1 / theta
     // of them, Eq. (41).
     report.grain_contact.scale(1. / theta);

@@ -52,6 +52,7 @@ namespace gmpm
   void
   correct_trial_momentum(
     const StepContext<dim>                        &context,
+    const double                                   correction_time,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     const typename GrainContact<dim>::Evaluation   evaluation,
     ContactDecisions                              *decisions,
@@ -65,8 +66,10 @@ namespace gmpm
         if (evaluation == Evaluation::final || evaluation == Evaluation::start)
           scope = std::make_unique<TimerOutput::Scope>(context.timer,
                                                        "grain contact");
-        report.grain_contact =
-          context.contact->apply(grains, evaluation, decisions);
+        report.grain_contact = context.contact->apply(grains,
+                                                      correction_time,
+                                                      evaluation,
+                                                      decisions);
       }
     for (unsigned int g = 0; g < grains.size(); ++g)
       if (!prescribed_motion.is_driven(g))
@@ -82,6 +85,7 @@ namespace gmpm
   corrected_trial_momentum(
     const StepContext<dim>                        &context,
     const double                                   step,
+    const double                                   correction_time,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     const typename GrainContact<dim>::Evaluation   evaluation,
     ContactDecisions                              *decisions,
@@ -89,7 +93,8 @@ namespace gmpm
   {
     StepReport report =
       uncorrected_trial_momentum(context, step, grains, start);
-    correct_trial_momentum(context, grains, evaluation, decisions, report);
+    correct_trial_momentum(
+      context, correction_time, grains, evaluation, decisions, report);
     return report;
   }
 
@@ -135,12 +140,14 @@ namespace gmpm
   template StepReport
   corrected_trial_momentum<2>(const StepContext<2> &,
                               const double,
+                              const double,
                               std::vector<std::unique_ptr<GrainField<2>>> &,
                               const GrainContact<2>::Evaluation,
                               ContactDecisions *,
                               const StartMomentum);
   template StepReport
   corrected_trial_momentum<3>(const StepContext<3> &,
+                              const double,
                               const double,
                               std::vector<std::unique_ptr<GrainField<3>>> &,
                               const GrainContact<3>::Evaluation,
@@ -158,12 +165,14 @@ namespace gmpm
                                 const StartMomentum);
   template void
   correct_trial_momentum<2>(const StepContext<2> &,
+                            const double,
                             std::vector<std::unique_ptr<GrainField<2>>> &,
                             const GrainContact<2>::Evaluation,
                             ContactDecisions *,
                             StepReport &);
   template void
   correct_trial_momentum<3>(const StepContext<3> &,
+                            const double,
                             std::vector<std::unique_ptr<GrainField<3>>> &,
                             const GrainContact<3>::Evaluation,
                             ContactDecisions *,

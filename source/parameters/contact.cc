@@ -36,6 +36,31 @@ namespace gmpm
           "(benchmarks/README.md, 'Volume weighting under a sustained "
           "load').");
         prm.declare_entry(
+          "Volume weighting time",
+          "0",
+          Patterns::Double(0),
+          "tau_V of volume weighting, in wave crossings of a cell: tau_V = "
+          "this number times dx / c, with dx the smallest cell edge and c "
+          "the fastest wave speed (121) of the grains' materials (-). 0: "
+          "every correction removes the fraction V_f of the approach "
+          "momentum, Eq. (55) as the paper applies it in its explicit steps; "
+          "the fraction 1 - V_f passes through the contact in every step, so "
+          "under a sustained load the grains interpenetrate at a rate that "
+          "grows with the time step and the contact force falls with it "
+          "(benchmarks/README.md, 'Volume weighting at any time step'). "
+          "> 0: the correction is the backward-Euler step, over the "
+          "correction's time s, of a relaxation of the approach velocity at "
+          "the rate V_f / ((1 - V_f) tau_V): it removes the fraction "
+          "V_f s / ((1 - V_f) tau_V + V_f s), which is V_f when s = tau_V "
+          "and 1 where V_f = 1; s = theta dt for the implicit integrator, dt "
+          "for the explicit step's correction and 0 for its constraint on "
+          "v^0 ('Explicit stress velocity'). The leak through a contact then "
+          "does not depend on dt, so that explicit and implicit runs at any "
+          "step agree, and it shrinks with dx. 0.25 is the explicit CFL step "
+          "at the default 'CFL number', at which an explicit correction "
+          "removes V_f, as the paper's does. Needs 'Overlap repulsion = "
+          "false'.");
+        prm.declare_entry(
           "Contact detection",
           "shared node",
           Patterns::Selection("shared node|gap"),
@@ -86,6 +111,12 @@ namespace gmpm
       {
         volume_weighting      = prm.get_bool("Volume weighting");
         overlap_repulsion     = prm.get_bool("Overlap repulsion");
+        volume_weighting_time = prm.get_double("Volume weighting time");
+        require(volume_weighting_time == 0 || !overlap_repulsion,
+                "Contact/Volume weighting time",
+                prm.get("Volume weighting time"),
+                "a relaxation time needs 'Overlap repulsion = false' (V_f "
+                "limited to 1).");
         detection             = prm.get("Contact detection") == "gap" ?
                                   ContactDetection::gap :
                                   ContactDetection::shared_node;

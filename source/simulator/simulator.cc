@@ -20,21 +20,6 @@
 
 namespace gmpm
 {
-  namespace
-  {
-    /** Smallest cell edge (m). */
-    template <int dim>
-    double
-    min_cell_size(const BackgroundGrid<dim> &grid)
-    {
-      double dx = std::numeric_limits<double>::max();
-      for (unsigned int d = 0; d < dim; ++d)
-        dx = std::min(dx, grid.cell_size()[d]);
-      return dx;
-    }
-  } // namespace
-
-
   template <int dim>
   Simulator<dim>::Simulator(const parameters::RunParameters<dim> &parameters,
                             const MPI_Comm                        communicator)
@@ -56,12 +41,16 @@ namespace gmpm
                parameters.boundary.wall_sides(),
                parameters.grains.points_per_cell)
     , prescribed_motion(parameters.grains)
-    , contact(parameters.grains.grains.size() > 1 ?
-                std::make_unique<GrainContact<dim>>(grid_nodes,
-                                                    parameters.contact,
-                                                    parameters.grain_material,
-                                                    prescribed_motion) :
-                nullptr)
+    , contact(
+        parameters.grains.grains.size() > 1 ?
+          std::make_unique<GrainContact<dim>>(
+            grid_nodes,
+            parameters.contact,
+            parameters.grain_material,
+            prescribed_motion,
+            parameters.contact.volume_weighting_time * grid.min_cell_size() /
+              max_wave_speed(materials, parameters.grain_material)) :
+          nullptr)
     , walls(parameters.boundary)
     , step_context{transfer,
                    contact.get(),
@@ -72,7 +61,7 @@ namespace gmpm
                    timer}
     , time_step_controller(parameters.time,
                            parameters.implicit_solver,
-                           min_cell_size(grid),
+                           grid.min_cell_size(),
                            max_wave_speed(materials, parameters.grain_material))
     , statistics(run_statistics(dim, prm.output.write_stress_diagnostics))
   {
@@ -226,6 +215,14 @@ namespace gmpm
             << " times slower than a wave crossing: the implicit integrator "
                "('Time integration/Integrator = implicit' with a 'Maximum "
                "time step factor' of 10 or more) is likely cheaper."
+            << std::endl;
+    if (contact && prm.contact.volume_weighting &&
+        prm.contact.volume_weighting_time == 0 &&
+        prm.time.integrator == parameters::Integrator::implicit_theta)
+      pcout << "Volume weighting removes the fraction V_f of the approach in "
+               "every step: the implicit contact force then falls as the "
+               "step grows ('Contact/Volume weighting time = 0.25' makes it "
+               "independent of the step)."
             << std::endl;
   }
 

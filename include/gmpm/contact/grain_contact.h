@@ -26,7 +26,11 @@ namespace gmpm
    * component, Eq. (51), and Coulomb friction removes tangential slip up to
    * mu times the normal correction, never reversing it, Eqs. (52)-(54).
    * With volume weighting the normal correction is scaled by the volume
-   * fraction V_f of Eq. (55).
+   * fraction V_f of Eq. (55), or, with a relaxation time tau_V, by the
+   * backward-Euler step over the correction's time s of a relaxation of
+   * the approach at the rate V_f / ((1 - V_f) tau_V), which removes
+   * V_f s / ((1 - V_f) tau_V + V_f s) of it: the part that passes per unit
+   * time then does not depend on the time step.
    *
    * Normals: n_g = -grad rho_g = sum_p m_p grad_pi, Eq. (48). For two grains
    * the pair normal is n_1 = (n_1 - n_2)/|n_1 - n_2| = -n_2, Eq. (10). Where
@@ -58,10 +62,13 @@ namespace gmpm
   public:
     using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
 
+    /** @p relaxation_time is tau_V (s) of the volume weighting, 0 for the
+     *  paper's fraction V_f at every correction. */
     GrainContact(const GridNodes<dim>            &grid_nodes,
                  const parameters::Contact       &parameters,
                  const std::vector<unsigned int> &grain_material,
-                 const PrescribedMotion<dim>     &prescribed_motion);
+                 const PrescribedMotion<dim>     &prescribed_motion,
+                 const double                     relaxation_time);
 
     /** What an apply() call is for. */
     enum class Evaluation
@@ -96,10 +103,12 @@ namespace gmpm
      * With @p decisions the bond, approach and slip decisions are recorded
      * or replayed. The ledger's impulse is that of each grain's corrections;
      * at a node with two drivers, the one of the higher grain number takes
-     * the reaction.
+     * the reaction. @p correction_time (s) is the time s the correction
+     * stands for, which the volume weighting with a relaxation time uses.
      */
     ContactLedger
     apply(Grains           &grains,
+          const double      correction_time,
           const Evaluation  evaluation = Evaluation::final,
           ContactDecisions *decisions  = nullptr);
 
@@ -147,10 +156,12 @@ namespace gmpm
       unsigned int             begin;
       unsigned int             end;
       std::vector<GrainAtNode> grains;
-      /** Total mass, mass-gradient sum and volume fraction (55). */
+      /** Total mass and mass-gradient sum. */
       double         M;
       Tensor<1, dim> normal_sum;
-      double         V_f;
+      /** The fraction of the approach the normal correction removes: the
+       *  volume fraction V_f (55), its relaxation, or 1. */
+      double weight;
       /** The group's entry of a driven grain, or -1. */
       int driver;
       /** The centre-of-mass velocity (50), or the driver's. */
@@ -247,13 +258,17 @@ namespace gmpm
     const parameters::Contact       &parameters;
     const std::vector<unsigned int> &grain_material;
     const PrescribedMotion<dim>     &prescribed_motion;
+    /** tau_V (s) of the volume weighting. */
+    const double relaxation_time;
     /** Whether some pair of materials bonds. */
     const bool bonding;
     /** Scratch: grains with mass per grid node (zero between calls). */
     std::vector<unsigned int> grains_at_node;
     std::vector<Entry>        entries;
-    /** Scratch: the node group being corrected. */
+    /** Scratch: the node group being corrected, and the time s (s) its
+     *  correction stands for. */
     NodeGroup group;
+    double    correction_time = 0;
     /** Bonded pairs (smaller grain index first). */
     std::set<std::pair<unsigned int, unsigned int>> bonds;
     bool                                            bonds_formed = false;

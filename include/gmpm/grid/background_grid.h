@@ -77,6 +77,10 @@ namespace gmpm
     const Tensor<1, dim> &
     cell_size() const;
 
+    /** The smallest cell edge (m). */
+    double
+    min_cell_size() const;
+
     /** Volume (area in 2D) of one cell. */
     double
     cell_volume() const;

@@ -42,13 +42,15 @@ namespace gmpm
    * are corrected; ghosts of new_momentum() are up to date only before the
    * wall correction. The force() of each grain must hold f_int. The grain
    * contact of the evaluations final and start is timed in the section
-   * "grain contact". Returns the ledgers.
+   * "grain contact"; @p correction_time is the time the contact correction
+   * stands for (GrainContact::apply()). Returns the ledgers.
    */
   template <int dim>
   StepReport
   corrected_trial_momentum(
     const StepContext<dim>                        &context,
     const double                                   step,
+    const double                                   correction_time,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     const typename GrainContact<dim>::Evaluation   evaluation,
     ContactDecisions                              *decisions = nullptr,
@@ -76,6 +78,7 @@ namespace gmpm
   void
   correct_trial_momentum(
     const StepContext<dim>                        &context,
+    const double                                   correction_time,
     std::vector<std::unique_ptr<GrainField<dim>>> &grains,
     const typename GrainContact<dim>::Evaluation   evaluation,
     ContactDecisions                              *decisions,

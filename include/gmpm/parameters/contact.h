@@ -39,6 +39,15 @@ namespace gmpm
        * paper states it); false limits V_f to 1.
        */
       bool overlap_repulsion;
+      /**
+       * tau_V in wave crossings of a cell, dx / c (-): 0 removes the
+       * fraction V_f of the approach at every correction (Eq. (55) as the
+       * paper applies it); > 0 removes the backward-Euler step of a
+       * relaxation at the rate V_f / ((1 - V_f) tau_V) over the
+       * correction's time, so that the leak through the contact does not
+       * grow with the time step.
+       */
+      double volume_weighting_time;
       /** Where grains touch. */
       ContactDetection detection;
       /** Coulomb coefficient of pairs not listed (-). */
