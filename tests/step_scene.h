@@ -52,7 +52,7 @@ struct StepScene
                   prm.contact,
                   prm.grain_material,
                   prescribed,
-                  prm.contact.volume_weighting_time * grid.min_cell_size() /
+                  grid.min_cell_size() /
                     gmpm::max_wave_speed(materials, prm.grain_material)) :
                 nullptr)
     , walls(prm.boundary)

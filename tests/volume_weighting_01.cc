@@ -26,19 +26,20 @@ namespace
   constexpr int dim = 2;
 
   /** The correction of the transferred momenta, new_momentum() -
-   *  momentum() of every grain, with the contact @p parameters, relaxation
-   *  time @p tau and correction time @p s (s). */
+   *  momentum() of every grain, with the contact @p parameters but the
+   *  relaxation time @p tau and correction time @p s (s). */
   std::vector<std::vector<double>>
-  correction(StepScene<dim>                  &scene,
-             const gmpm::parameters::Contact &parameters,
-             const double                     tau,
-             const double                     s)
+  correction(StepScene<dim>           &scene,
+             gmpm::parameters::Contact parameters,
+             const double              tau,
+             const double              s)
   {
+    parameters.volume_weighting_time = tau;
     gmpm::GrainContact<dim> contact(scene.grid_nodes,
                                     parameters,
                                     scene.prm.grain_material,
                                     scene.prescribed,
-                                    tau);
+                                    1.);
     for (auto &grain : scene.grains)
       {
         grain->new_momentum() = grain->momentum();

@@ -14,12 +14,12 @@ namespace gmpm
     const parameters::Contact       &parameters,
     const std::vector<unsigned int> &grain_material,
     const PrescribedMotion<dim>     &prescribed_motion,
-    const double                     relaxation_time)
+    const double                     cell_crossing_time)
     : grid_nodes(grid_nodes)
     , parameters(parameters)
     , grain_material(grain_material)
     , prescribed_motion(prescribed_motion)
-    , relaxation_time(relaxation_time)
+    , relaxation_time(parameters.volume_weighting_time * cell_crossing_time)
     , bonding(parameters.bonding())
     , grains_at_node((grid_nodes.partitioner().locally_owned_size() +
                       grid_nodes.partitioner().n_ghost_indices()) /
@@ -35,7 +35,6 @@ namespace gmpm
                            const Evaluation  evaluation,
                            ContactDecisions *decisions)
   {
-    this->correction_time = correction_time;
     find_contact_nodes(grains);
     if (bonding && !bonds_formed)
       form_bonds();
@@ -51,7 +50,7 @@ namespace gmpm
         const unsigned int end = node_group_end(begin);
         if (owned_here(grains, begin, end))
           {
-            gather(grains, begin, end, evaluation, n_groups++);
+            gather(grains, begin, end, evaluation, n_groups++, correction_time);
             if (correct(grains, evaluation, decisions))
               {
                 if (entries[begin].node < n_owned_grid_nodes)
@@ -121,7 +120,8 @@ namespace gmpm
                             const unsigned int begin,
                             const unsigned int end,
                             const Evaluation   evaluation,
-                            const unsigned int group_index)
+                            const unsigned int group_index,
+                            const double       correction_time)
   {
     NodeGroup &g = group;
     g.begin      = begin;
@@ -169,7 +169,8 @@ namespace gmpm
         if (!parameters.overlap_repulsion)
           V_f = std::min(V_f, 1.);
         // Backward Euler over s of d(approach)/dt = -V_f / ((1 - V_f) tau_V)
-        // times the approach; V_f itself when s = tau_V.
+        // times the approach; V_f itself when s = tau_V (tau_V = 0: the
+        // paper's V_f; V_f = 1: the full correction, also when s = 0).
         g.weight = (relaxation_time == 0 || V_f == 1.) ?
                      V_f :
                      V_f * correction_time /

@@ -41,16 +41,15 @@ namespace gmpm
                parameters.boundary.wall_sides(),
                parameters.grains.points_per_cell)
     , prescribed_motion(parameters.grains)
-    , contact(
-        parameters.grains.grains.size() > 1 ?
-          std::make_unique<GrainContact<dim>>(
-            grid_nodes,
-            parameters.contact,
-            parameters.grain_material,
-            prescribed_motion,
-            parameters.contact.volume_weighting_time * grid.min_cell_size() /
-              max_wave_speed(materials, parameters.grain_material)) :
-          nullptr)
+    , contact(parameters.grains.grains.size() > 1 ?
+                std::make_unique<GrainContact<dim>>(
+                  grid_nodes,
+                  parameters.contact,
+                  parameters.grain_material,
+                  prescribed_motion,
+                  grid.min_cell_size() /
+                    max_wave_speed(materials, parameters.grain_material)) :
+                nullptr)
     , walls(parameters.boundary)
     , step_context{transfer,
                    contact.get(),

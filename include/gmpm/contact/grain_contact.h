@@ -62,13 +62,13 @@ namespace gmpm
   public:
     using Grains = std::vector<std::unique_ptr<GrainField<dim>>>;
 
-    /** @p relaxation_time is tau_V (s) of the volume weighting, 0 for the
-     *  paper's fraction V_f at every correction. */
+    /** @p cell_crossing_time is dx / c (s), the unit of the parameter
+     *  'Volume weighting time'. */
     GrainContact(const GridNodes<dim>            &grid_nodes,
                  const parameters::Contact       &parameters,
                  const std::vector<unsigned int> &grain_material,
                  const PrescribedMotion<dim>     &prescribed_motion,
-                 const double                     relaxation_time);
+                 const double                     cell_crossing_time);
 
     /** What an apply() call is for. */
     enum class Evaluation
@@ -181,16 +181,18 @@ namespace gmpm
 
     /**
      * Gather the masses, momenta, normals and volumes of the grains at the
-     * node of entries [begin, end) into group, and its centre-of-mass
-     * velocity: recorded as the @p group_index-th frozen velocity, or
-     * replayed from it, as @p evaluation asks.
+     * node of entries [begin, end) into group, its centre-of-mass
+     * velocity (recorded as the @p group_index-th frozen velocity, or
+     * replayed from it, as @p evaluation asks) and the weight of its
+     * normal correction over @p correction_time.
      */
     void
     gather(const Grains      &grains,
            const unsigned int begin,
            const unsigned int end,
            const Evaluation   evaluation,
-           const unsigned int group_index);
+           const unsigned int group_index,
+           const double       correction_time);
 
     /**
      * The bond, normal (49)-(51) and friction (52)-(54) corrections of each
@@ -265,10 +267,8 @@ namespace gmpm
     /** Scratch: grains with mass per grid node (zero between calls). */
     std::vector<unsigned int> grains_at_node;
     std::vector<Entry>        entries;
-    /** Scratch: the node group being corrected, and the time s (s) its
-     *  correction stands for. */
+    /** Scratch: the node group being corrected. */
     NodeGroup group;
-    double    correction_time = 0;
     /** Bonded pairs (smaller grain index first). */
     std::set<std::pair<unsigned int, unsigned int>> bonds;
     bool                                            bonds_formed = false;
