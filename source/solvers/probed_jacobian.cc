@@ -157,25 +157,21 @@ namespace gmpm
       const int n     = map->NumMyElements();
       const int first = map->MinMyGID();
       AssertThrow(int(mass.size()) == n, dealii::ExcInternalError());
-      const auto diagonal_matrix = [&](const std::vector<double> &d) {
-        auto D = std::make_unique<Epetra_CrsMatrix>(Copy, *map, 1, true);
-        for (int i = 0; i < n; ++i)
-          {
-            int gid = first + i;
-            D->InsertGlobalValues(gid, 1, &d[i], &gid);
-          }
-        D->FillComplete();
-        return D;
-      };
-      const std::unique_ptr<Epetra_CrsMatrix> M = diagonal_matrix(mass);
-
       // The Jacobian of the Newton residual (105) on the branch of C:
       // F = M v - C p(v) with p = M v - F_u, so J = M - C B, B = M - J_u.
-      Epetra_CrsMatrix *B = nullptr;
-      EpetraExt::MatrixMatrix::Add(
-        *M, false, 1., uncorrected.matrix(), false, -1., B);
-      B->FillComplete();
-      const std::unique_ptr<Epetra_CrsMatrix> B_owner(B);
+      // Every row of J_u has its diagonal entry, so B is J_u negated with
+      // M added to its diagonal, in place: the same entries a sparse sum
+      // would give, without sorting and merging them again.
+      Epetra_Vector M(*map);
+      for (int i = 0; i < n; ++i)
+        M[i] = mass[i];
+      Epetra_CrsMatrix B(uncorrected.matrix());
+      B.Scale(-1.);
+      Epetra_Vector B_diagonal(*map);
+      B.ExtractDiagonalCopy(B_diagonal);
+      B_diagonal.Update(1., M, 1.);
+      const int ierr = B.ReplaceDiagonalValues(B_diagonal);
+      AssertThrow(ierr == 0, dealii::ExcInternalError());
 
       std::vector<int> per_row(n, 0);
       for (const auto &e : correction)
@@ -193,9 +189,18 @@ namespace gmpm
       C.FillComplete(*map, *map);
 
       Epetra_CrsMatrix CB(Copy, *map, 0);
-      EpetraExt::MatrixMatrix::Multiply(C, false, *B, false, CB);
+      EpetraExt::MatrixMatrix::Multiply(C, false, B, false, CB);
+      // C B can lack the diagonal entry of a row (where C has none, as
+      // at a velocity a wall sets), so M is added by a sparse sum.
+      Epetra_CrsMatrix M_matrix(Copy, *map, 1, true);
+      for (int i = 0; i < n; ++i)
+        {
+          int gid = first + i;
+          M_matrix.InsertGlobalValues(gid, 1, &M[i], &gid);
+        }
+      M_matrix.FillComplete();
       Epetra_CrsMatrix *J = nullptr;
-      EpetraExt::MatrixMatrix::Add(*M, false, 1., CB, false, -1., J);
+      EpetraExt::MatrixMatrix::Add(M_matrix, false, 1., CB, false, -1., J);
       J->FillComplete();
       jacobian.reset(J);
     }
