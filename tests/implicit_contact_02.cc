@@ -23,6 +23,12 @@
 //   Jacobian), GMRES needs 1.56 iterations per Newton iteration (bound 2)
 //   and 203 residual evaluations, and the run ends in the same state
 //   (strain energy to 2e-6, measured 3.1e-7).
+// - with 'Preconditioner refresh threshold = 5' as well, the composed
+//   Jacobian and its LU are kept from one Newton iterate to the next while
+//   GMRES needs at most 5 iterations: fewer compositions than half the
+//   Newton iterations (every iterate composes without the threshold), the
+//   same convergence without halving and the same final state (strain
+//   energy to 2e-6 of contact's).
 //
 // On two ranks the counts differ slightly from one rank's (50 and 52
 // Newton iterations instead of 53: at a tolerance of 1e-10 the round-off
@@ -105,38 +111,50 @@ end
     bool             converged;
     double           strain_energy;
     double           total_energy;
+    unsigned int     compositions;
   };
 
 
   Run
   run(const std::string &coupling,
-      const std::string &preconditioner = "geometric multigrid")
+      const std::string &preconditioner    = "geometric multigrid",
+      const unsigned int refresh_threshold = 0)
   {
     const std::string name =
       "implicit_contact_02_" +
       std::string(coupling == "contact"                   ? "contact" :
                   preconditioner == "geometric multigrid" ? "iterate" :
+                  refresh_threshold > 0                   ? "direct_kept" :
                                                             "direct");
     write_file(name + ".prm",
-               last_settings_only(scene +
-                                  "subsection Implicit solver\n"
-                                  "  set Preconditioner coupling = " +
-                                  coupling +
-                                  "\n  set Preconditioner = " + preconditioner +
-                                  "\nend\n" + output_section(name)));
-    Run                   r{run_to_end(name + ".prm"), false, 0, 0};
+               last_settings_only(
+                 scene +
+                 "subsection Implicit solver\n"
+                 "  set Preconditioner coupling = " +
+                 coupling + "\n  set Preconditioner = " + preconditioner +
+                 "\n  set Preconditioner refresh threshold = " +
+                 std::to_string(refresh_threshold) + "\nend\n" +
+                 output_section(name)));
+    Run                   r{run_to_end(name + ".prm"), false, 0, 0, 0};
     const StatisticsTable statistics(name + "/statistics.csv");
     r.converged     = all_steps_converged(statistics, 1e-10);
     r.strain_energy = statistics.at(statistics.size() - 1, "strain_energy");
     r.total_energy  = statistics.at(statistics.size() - 1, "total_energy");
-    deallog << coupling << ", " << preconditioner << ": steps "
-            << r.summary.n_steps << ", Newton " << r.summary.newton_iterations
-            << ", GMRES " << r.summary.linear_iterations << ", GMRES/Newton "
-            << std::fixed << std::setprecision(2)
+    for (unsigned int row = 0; row < statistics.size(); ++row)
+      r.compositions += statistics.at(row, "preconditioner_compositions");
+    deallog << coupling << ", " << preconditioner
+            << (refresh_threshold > 0 ?
+                  ", refresh threshold " + std::to_string(refresh_threshold) :
+                  std::string())
+            << ": steps " << r.summary.n_steps << ", Newton "
+            << r.summary.newton_iterations << ", GMRES "
+            << r.summary.linear_iterations << ", GMRES/Newton " << std::fixed
+            << std::setprecision(2)
             << double(r.summary.linear_iterations) / r.summary.newton_iterations
             << std::defaultfloat << std::setprecision(6)
             << ", residual evaluations " << r.summary.residual_evaluations
-            << ", halvings " << r.summary.halvings << std::endl;
+            << ", compositions " << r.compositions << ", halvings "
+            << r.summary.halvings << std::endl;
     return r;
   }
 } // namespace
@@ -150,6 +168,7 @@ main(int argc, char **argv)
   const Run contact = run("contact");
   const Run iterate = run("contact by iterate");
   const Run direct  = run("contact by iterate", "direct");
+  const Run kept    = run("contact by iterate", "direct", 5);
   deallog << "both converged in 12 steps without halving: "
           << check(
                contact.converged && iterate.converged &&
@@ -193,4 +212,17 @@ main(int argc, char **argv)
                    per_newton(direct.summary) < 2 && direct_difference < 2e-6)
           << " (" << std::setprecision(2) << direct_difference << ")"
           << std::endl;
+  const double kept_difference =
+    std::abs(kept.strain_energy - contact.strain_energy) /
+    contact.strain_energy;
+  deallog << "direct, refresh threshold 5: converged in 12 steps without "
+             "halving, compositions < Newton iterations / 2, strain energy as "
+             "contact's to 2e-6: "
+          << check(kept.converged && kept.summary.n_steps == 12 &&
+                   kept.summary.halvings == 0 &&
+                   2 * kept.compositions < kept.summary.newton_iterations &&
+                   kept_difference < 2e-6)
+          << " (" << kept.compositions << " of "
+          << kept.summary.newton_iterations << ", " << std::setprecision(2)
+          << kept_difference << ")" << std::endl;
 }

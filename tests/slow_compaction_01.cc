@@ -3,11 +3,12 @@
 // 0.5 ms, about 21 P-wave crossings of the column; volume weighting relaxed
 // over tau_V = 0.25 dx / c) on a grid of twice the spacing (18 x 88 cells,
 // disks 16 cells across), explicit at alpha = 0.25 and implicit theta = 1/2
-// at 100 dt_exp (steps of 7.3 us, a third of a crossing), with the
-// preconditioner recomposed at every Newton iterate and applied exactly
-// (contact by iterate, direct: the scene's geometric multigrid, capped at
-// 20 GMRES iterations, halves dt 6 times at this step, where the contact
-// corrections are nearly full). The piston force (grain 6,
+// at 100 dt_exp (steps of 7.3 us, a third of a crossing), with the scene's
+// solver: the sparse LU of the Jacobian composed by iterate, kept while
+// GMRES needs at most 10 iterations (the geometric multigrid on the
+// contact-coupled operator, capped at 20 GMRES iterations, halves dt 6
+// times at this step, where the contact corrections are nearly full).
+// The piston force (grain 6,
 // contact_force_y) still carries the stress waves the contacts excite, so
 // its value at the last step is a phase of them; the final force compared
 // is its time average (trapezoidal) over the last fifth of the run, 100 us
@@ -51,8 +52,6 @@ end
 subsection Implicit solver
   set Theta                    = 0.5
   set Maximum time step factor = 100
-  set Preconditioner           = direct
-  set Preconditioner coupling  = contact by iterate
 end
 )" +
         output_section(name,

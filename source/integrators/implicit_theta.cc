@@ -61,6 +61,8 @@ namespace gmpm
         totals.linear_iterations += attempt.linear_iterations;
         totals.residual_evaluations += attempt.residual_evaluations;
         totals.preconditioner_builds += attempt.preconditioner_builds;
+        totals.preconditioner_compositions +=
+          attempt.preconditioner_compositions;
         totals.relative_residual = attempt.relative_residual;
         // A converged iterate can still compress a point to V <= 0 (39)
         // through a node of tiny mass, whose velocity error the mass-

@@ -211,6 +211,20 @@ namespace gmpm
                           "preconditioner is kept while it works and "
                           "rebuilt when contacts or deformation have made "
                           "it stale.");
+        prm.declare_entry(
+          "Preconditioner refresh threshold",
+          "0",
+          Patterns::Integer(0),
+          "With 'Preconditioner coupling = contact by iterate' only: GMRES "
+          "iterations (-) up to which the Jacobian composed at a Newton "
+          "iterate, with its factorization or multigrid hierarchy, is kept "
+          "for the next iterate, of this step or the next; after a solve "
+          "that took more, or a probing, it is composed anew. 0 composes "
+          "at every iterate. Composing and factorizing cost tens of "
+          "residual evaluations where the contact rows are many, so a "
+          "threshold of 5 to 10 trades a few more GMRES iterations for "
+          "fewer compositions (the preconditioner_compositions column of "
+          "statistics.csv); Newton converges to the same tolerance.");
         prm.declare_entry("Maximum time step factor",
                           "2.5",
                           Patterns::Double(),
@@ -304,6 +318,7 @@ namespace gmpm
               "must satisfy 0 < w <= 1.");
         rebuild_interval  = prm.get_integer("Preconditioner rebuild interval");
         rebuild_threshold = prm.get_double("Preconditioner rebuild threshold");
+        refresh_threshold = prm.get_integer("Preconditioner refresh threshold");
         max_time_step_factor = prm.get_double("Maximum time step factor");
         check(max_time_step_factor > 0,
               "Maximum time step factor",

@@ -139,6 +139,11 @@ namespace gmpm
               "probings of the implicit preconditioner in the step leading "
               "to this row (all attempts; Implicit solver/Preconditioner "
               "rebuild interval)");
+    s.declare("preconditioner_compositions",
+              "",
+              "Jacobians composed at Newton iterates in the step leading to "
+              "this row, with 'Preconditioner coupling = contact by "
+              "iterate' (Implicit solver/Preconditioner refresh threshold)");
     return s;
   }
 } // namespace gmpm

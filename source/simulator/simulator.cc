@@ -280,6 +280,8 @@ namespace gmpm
     s.set("linear_iterations", report.solver.linear_iterations);
     s.set("residual_evaluations", report.solver.residual_evaluations);
     s.set("preconditioner_builds", report.solver.preconditioner_builds);
+    s.set("preconditioner_compositions",
+          report.solver.preconditioner_compositions);
     s.set("nonlinear_residual", report.solver.relative_residual);
     s.set("dt_halvings", report.failed_attempts.size());
     s.set("plastic_dissipation", ledger_totals.plastic_dissipation);

@@ -49,6 +49,11 @@ namespace gmpm
       std::unique_ptr<ProbedJacobian>  jacobian;
       std::unique_ptr<ProbedJacobian>  composed;
       std::unique_ptr<Epetra_Operator> multigrid;
+      /** GMRES iterations of the last linear solve (-1 before the first),
+       *  which decides whether a composed Jacobian is kept. */
+      int last_linear_iterations = -1;
+      /** Jacobians composed by iterate so far. */
+      unsigned int compositions = 0;
     };
 
 
@@ -386,8 +391,16 @@ namespace gmpm
         bool
         computePreconditioner(const Epetra_Vector &x,
                               Epetra_Operator &,
-                              Teuchos::ParameterList *) override
+                              Teuchos::ParameterList *linear) override
         {
+          // The linear solver's list holds the count of the last solve of
+          // this Newton solve (FlexibleGmres::applyJacobianInverse); before
+          // the first, state keeps the last one of the previous solve.
+          if (linear && linear->isSublist("Output") &&
+              linear->sublist("Output").isParameter(
+                "Number of Linear Iterations"))
+            state.last_linear_iterations =
+              linear->sublist("Output").get<int>("Number of Linear Iterations");
           base_x = to_std(x);
           // F at x (normally the cached evaluation at the iterate) fixes
           // what F~ keeps; F~(x) is the base of Eq. (113), needed to build
@@ -598,12 +611,19 @@ namespace gmpm
         }
 
         /** J = M - C (M - J_u), the derivative of Eq. (105), with C on the
-         *  iterate's branch. */
+         *  iterate's branch; the last one is kept while the solves it
+         *  preconditions stay within 'Preconditioner refresh threshold'
+         *  GMRES iterations. */
         void
         refresh() override
         {
           if (!by_iterate())
             return;
+          if (state.multigrid && parameters.refresh_threshold > 0 &&
+              state.last_linear_iterations >= 0 &&
+              state.last_linear_iterations <= int(parameters.refresh_threshold))
+            return;
+          ++state.compositions;
           std::vector<NonlinearSystem::MatrixEntry> correction;
           residual.system.correction_jacobian(
             base_x,
@@ -635,7 +655,8 @@ namespace gmpm
                         const double         F_scale,
                         PreconditionerState &state) const
     {
-      const unsigned int   builds_before = state.n_builds();
+      const unsigned int   builds_before       = state.n_builds();
+      const unsigned int   compositions_before = state.data->compositions;
       SolveReport          report;
       const Epetra_MpiComm comm(communicator);
       const Epetra_Map     map(-1, int(system.n_local_unknowns()), 0, comm);
@@ -722,10 +743,15 @@ namespace gmpm
           report.failure = std::string("NOX: ") + e.what();
         }
 
+      if (linear_system->getNumLinearSolves() > 0)
+        state.data->last_linear_iterations =
+          linear_system->getLinearItersLastSolve();
       report.newton_iterations     = solver->getNumIterations();
       report.linear_iterations     = linear_system->getLinearItersTotal();
       report.residual_evaluations  = residual->system.evaluations;
       report.preconditioner_builds = state.n_builds() - builds_before;
+      report.preconditioner_compositions =
+        state.data->compositions - compositions_before;
       const NOX::Abstract::Group &solution = solver->getSolutionGroup();
       report.relative_residual =
         solution.isF() ? solution.getNormF() / F_scale : NAN;

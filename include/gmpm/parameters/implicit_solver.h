@@ -120,6 +120,10 @@ namespace gmpm
       /** GMRES iterations per Newton iteration in a step above which the
        *  next step probes again; 0 = the interval alone. */
       double rebuild_threshold;
+      /** With contact by iterate: GMRES iterations of the last solve up to
+       *  which the composed Jacobian is kept for the next Newton iterate;
+       *  0 = composed at every iterate. */
+      unsigned int refresh_threshold;
       /** k in dt <= k dt_exp (Tables III, V, VII). */
       double max_time_step_factor;
       /** Halvings of dt allowed in one step after Newton fails (8.2). */

@@ -22,6 +22,9 @@ namespace gmpm
       unsigned int residual_evaluations = 0;
       /** Preconditioner builds (probings) in this solve. */
       unsigned int preconditioner_builds = 0;
+      /** With contact by iterate: Jacobians composed (and factorized or
+       *  coarsened) at Newton iterates in this solve. */
+      unsigned int preconditioner_compositions = 0;
       /** ||F||_2 / F_scale at the last iterate, Eq. (96). */
       double relative_residual = 0;
       /** Why the solve failed (empty if converged). */
