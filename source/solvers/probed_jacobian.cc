@@ -190,8 +190,8 @@ namespace gmpm
 
       Epetra_CrsMatrix CB(Copy, *map, 0);
       EpetraExt::MatrixMatrix::Multiply(C, false, B, false, CB);
-      // C B can lack the diagonal entry of a row (where C has none, as
-      // at a velocity a wall sets), so M is added by a sparse sum.
+      // C B can lack the diagonal entry of a row (measured on the column
+      // of prm/slow_compaction.prm), so M is added by a sparse sum.
       Epetra_CrsMatrix M_matrix(Copy, *map, 1, true);
       for (int i = 0; i < n; ++i)
         {
