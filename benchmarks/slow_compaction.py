@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """Implicit against explicit under slow loading (issue 13, item 1):
 prm/slow_compaction.prm (scene 'column'), the five-disk column of Section
-8.4 compressed by its piston at 0.1 m/s, to 0.5 ms (0.1 % axial strain,
-21 wave crossings), or prm/slow_compaction_granular.prm ('granular'), 36
-deposited disks, to 0.2 ms (0.25 % strain, 54 crossings). --end-time
-5.005e-3 (column) or 7.97e-4 (granular) gives issue 13's 1 % strain, where
-both schemes now become unstable at the contacts (see the scenes' headers).
+8.4 compressed by its piston at 0.1 m/s (a cosine ramp over 0.2 ms), to
+0.5 ms (0.08 % axial strain, 21 wave crossings), or
+prm/slow_compaction_granular.prm ('granular'), 36 deposited disks, to
+0.2 ms (0.25 % strain, 54 crossings). --set 'Grains/Grain 6/Prescribed
+velocity=0; -0.1*min(t/1e-5, 1)' gives the column issue 13's linear ramp
+over 10 us, which sets off the column's lowest mode. --end-time 5.005e-3
+(column) or 7.97e-4 (granular) gives issue 13's 1 % strain, where both
+schemes now become unstable at the contacts (see the scenes' headers).
 
     python3 benchmarks/slow_compaction.py [column|granular]
         [--alphas 0.25] [--factors 10,100,1000] [--thetas 0.5,1] [--end-time T]
@@ -13,10 +16,9 @@ both schemes now become unstable at the contacts (see the scenes' headers).
         [--reference DIR] [--jobs 2] [--set 'Geometry/Shape functions=uGIMP' ...]
         [--forces]
 
-Runs the explicit scheme at each alpha of --alphas and the implicit scheme (the
-scene's solver settings: geometric multigrid on the contact-coupled
-operator) at theta in --thetas and dt = k dt_exp for each k of --factors,
-and a reference: explicit at alpha = 0.1 (column: 34 000 steps, 3 min on
+Runs the explicit scheme at each alpha of --alphas and the implicit scheme
+(the scene's solver settings) at theta in --thetas and dt = k dt_exp for
+each k of --factors, and a reference: explicit at alpha = 0.1 (column: 34 000 steps, 3 min on
 one core; --reference DIR reuses the output directory of such a run).
 --jobs runs that many at a time. --set overrides an entry of the scene in
 every run (subsection path/entry=value). Quantities of interest, from the

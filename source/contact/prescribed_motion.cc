@@ -1,4 +1,5 @@
 #include <gmpm/contact/prescribed_motion.h>
+#include <gmpm/parameters/pattern_tools.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -35,7 +36,7 @@ namespace gmpm
           functions[g] = std::make_unique<FunctionParser<1>>(dim);
           functions[g]->initialize("t",
                                    grains.grains[g].prescribed_velocity,
-                                   {});
+                                   parameters::function_constants());
           parameter_names[g] =
             "Grains/Grain " + std::to_string(g + 1) + "/Prescribed velocity";
         }
@@ -81,7 +82,9 @@ namespace gmpm
       if (sides[g] < 2 * dim)
         {
           functions[g] = std::make_unique<FunctionParser<1>>(dim);
-          functions[g]->initialize("t", boundary.wall_velocity[sides[g]], {});
+          functions[g]->initialize("t",
+                                   boundary.wall_velocity[sides[g]],
+                                   parameters::function_constants());
           parameter_names[g] = "Boundary/" +
                                parameters::Boundary<dim>::side_name(sides[g]) +
                                " wall velocity";

@@ -1,6 +1,7 @@
 #include <gmpm/contact/coulomb_friction.h>
 #include <gmpm/contact/prescribed_motion.h>
 #include <gmpm/contact/walls.h>
+#include <gmpm/parameters/pattern_tools.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,7 @@ namespace gmpm
         velocity_functions[side] = std::make_unique<FunctionParser<1>>(dim);
         velocity_functions[side]->initialize("t",
                                              boundary.wall_velocity[side],
-                                             {});
+                                             parameters::function_constants());
       }
     set_time(0);
   }

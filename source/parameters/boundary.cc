@@ -54,7 +54,8 @@ namespace gmpm
               Patterns::Anything(),
               "Velocity of the " + side_name(side) +
                 " wall (m/s): one function of the time t (s) per "
-                "component, separated by ';' (muparser syntax, e.g. "
+                "component, separated by ';' (muparser syntax, pi "
+                "known, e.g. "
                 "'0; -10*min(t/1.2e-7, 1)' for a step to -10 m/s with a "
                 "linear ramp of 0.12 us).");
           }
@@ -98,7 +99,7 @@ namespace gmpm
             try
               {
                 FunctionParser<1> f(dim);
-                f.initialize("t", wall_velocity[side], {});
+                f.initialize("t", wall_velocity[side], function_constants());
                 for (unsigned int d = 0; d < dim; ++d)
                   AssertThrow(std::isfinite(f.value(Point<1>(0.), d)),
                               ExcMessage("not finite at t = 0"));

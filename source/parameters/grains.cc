@@ -60,16 +60,17 @@ namespace gmpm
                           "0.2)); 0' for a vibration mode or '-2*(y - 0.5); "
                           "2*(x - 0.5)' for a rotation at 2 rad/s about "
                           "(0.5, 0.5); 'Velocity' must then be left at 0.");
-      prm.declare_entry("Prescribed velocity",
-                        "",
-                        Patterns::Anything(),
-                        "Empty: a free, deformable grain. Otherwise the "
-                        "grain is a rigid body moving with this velocity "
-                        "(m/s), one function of the time t (s) per "
-                        "component separated by ';' (e.g. '0; "
-                        "-10*min(t/1.2e-7, 1)'), e.g. a piston that loads "
-                        "other grains through contact; 'Velocity' is then "
-                        "ignored.");
+      prm.declare_entry(
+        "Prescribed velocity",
+        "",
+        Patterns::Anything(),
+        "Empty: a free, deformable grain. Otherwise the "
+        "grain is a rigid body moving with this velocity "
+        "(m/s), one function of the time t (s) per "
+        "component separated by ';' (muparser syntax, pi "
+        "known; e.g. '0; -10*min(t/1.2e-7, 1)'), e.g. a piston that loads "
+        "other grains through contact; 'Velocity' is then "
+        "ignored.");
     }
 
 
@@ -101,7 +102,7 @@ namespace gmpm
               velocity_field->initialize(
                 FunctionParser<dim>::default_variable_names(),
                 velocity_function,
-                {{"pi", numbers::PI}});
+                function_constants());
               const Point<dim> x =
                 shape == GrainShape::disk ?
                   center :
@@ -127,7 +128,7 @@ namespace gmpm
           try
             {
               FunctionParser<1> f(dim);
-              f.initialize("t", prescribed_velocity, {});
+              f.initialize("t", prescribed_velocity, function_constants());
               for (unsigned int d = 0; d < dim; ++d)
                 velocity[d] = f.value(Point<1>(0.), d);
             }

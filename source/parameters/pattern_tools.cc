@@ -1,5 +1,6 @@
 #include <gmpm/parameters/pattern_tools.h>
 
+#include <deal.II/base/numbers.h>
 #include <deal.II/base/utilities.h>
 
 #include <sstream>
@@ -71,6 +72,13 @@ namespace gmpm
       s.precision(10);
       s << value;
       return s.str();
+    }
+
+
+    std::map<std::string, double>
+    function_constants()
+    {
+      return {{"pi", numbers::PI}};
     }
 
 

@@ -5,6 +5,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <map>
 #include <string>
 
 namespace gmpm
@@ -42,6 +43,11 @@ namespace gmpm
             const std::string &name,
             const std::string &value,
             const std::string &requirement);
+
+    /** The constants known to the function entries of a .prm file (the
+     *  velocity fields and velocities of time): pi. */
+    std::map<std::string, double>
+    function_constants();
 
     /** The value as text, for error messages. */
     std::string
