@@ -18,8 +18,9 @@ schemes now become unstable at the contacts (see the scenes' headers).
 
 Runs the explicit scheme at each alpha of --alphas and the implicit scheme
 (the scene's solver settings) at theta in --thetas and dt = k dt_exp for
-each k of --factors, and a reference: explicit at alpha = 0.1 (column: 34 000 steps, 3 min on
-one core; --reference DIR reuses the output directory of such a run).
+each k of --factors, and a reference: explicit at alpha = 0.1 (column:
+34 000 steps, 3 min on one core; --reference DIR reuses the output
+directory of such a run).
 --jobs runs that many at a time. --set overrides an entry of the scene in
 every run (subsection path/entry=value). Quantities of interest, from the
 per-grain table: the piston force history F(t) (grain 6, contact_force_y), as its
