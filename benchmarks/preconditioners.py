@@ -3,7 +3,7 @@
 rank:
 
     python3 benchmarks/preconditioners.py table1 [--cells 64] [--rebuild 1]
-        [--threshold 0]
+        [--threshold 0] [--preconditioners P,Q]
     python3 benchmarks/preconditioners.py block [--cells 100,200,400]
         [--factors 10,25,50,100,400] [--steps 8] [--preconditioners P,Q]
     python3 benchmarks/preconditioners.py plate [--factors 25,50,100,400]
@@ -15,7 +15,8 @@ table1: Table I of the paper: the rebounding grain
 t = 0.5 us, at most 10 Krylov vectors: no preconditioner, weighted Jacobi
 (the paper's one level), the paper's multilevel V-cycle with 1 to 6 levels
 (1 = weighted Jacobi) and with post-smoothing (2 to 6 levels), algebraic
-multigrid, and geometric multigrid with 2 to 6 levels.
+multigrid, geometric multigrid with 2 to 6 levels and incomplete LU
+(ILU(0)); with --preconditioners only the rows of those.
 
 block: mesh and step independence on the settling block
 (benchmarks/settling_block.prm): the block of n x n cells (2 x 2 points per
@@ -43,7 +44,7 @@ import tempfile
 
 from gmpm_runs import TOP, build_gmpm, run as run_gmpm
 PRECONDITIONERS = ["weighted Jacobi", "multilevel", "multilevel post-smoothed", "algebraic multigrid",
-                   "geometric multigrid"]
+                   "geometric multigrid", "incomplete LU"]
 
 
 def substitute(text, key, value):
@@ -94,7 +95,7 @@ def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None
     return text + "end\n"
 
 
-def table1(gmpm, work, cells, rebuild, threshold):
+def table1(gmpm, work, cells, rebuild, threshold, preconditioners):
     base = open(os.path.join(TOP, "prm", "rebounding_grain_implicit.prm")).read()
     base = substitute(base, "Number of cells", "%d, %d" % (cells, cells))
     base = substitute(base, "End time", "0.5e-6")
@@ -103,21 +104,25 @@ def table1(gmpm, work, cells, rebuild, threshold):
               cells, cells, rebuild,
               " or after a step above %g GMRES per Newton iteration" % threshold if threshold else ""))
     print(HEADER + "  max|dE|/E0")
-    runs = [("no preconditioner", solver("none", krylov=10)),
-            ("weighted Jacobi (1 level)",
+    runs = [("no preconditioner", "none", solver("none", krylov=10)),
+            ("weighted Jacobi (1 level)", "weighted Jacobi",
              solver("weighted Jacobi", krylov=10, rebuild=rebuild, threshold=threshold))]
-    runs += [("multilevel V-cycle, %d levels" % l,
+    runs += [("multilevel V-cycle, %d levels" % l, "multilevel",
               solver("multilevel", l, 10, rebuild, threshold=threshold))
              for l in range(1, 7)]
-    runs += [("multilevel post-smoothed, %d levels" % l,
+    runs += [("multilevel post-smoothed, %d levels" % l, "multilevel post-smoothed",
               solver("multilevel post-smoothed", l, 10, rebuild, threshold=threshold))
              for l in range(2, 7)]
-    runs += [("algebraic multigrid",
+    runs += [("algebraic multigrid", "algebraic multigrid",
              solver("algebraic multigrid", krylov=10, rebuild=rebuild, threshold=threshold))]
-    runs += [("geometric multigrid, %d levels" % l,
+    runs += [("geometric multigrid, %d levels" % l, "geometric multigrid",
               solver("geometric multigrid", l, 10, rebuild, threshold=threshold))
              for l in range(2, 7)]
-    for index, (label, extra) in enumerate(runs):
+    runs += [("incomplete LU, ILU(0)", "incomplete LU",
+              solver("incomplete LU", krylov=10, rebuild=rebuild, threshold=threshold))]
+    for index, (label, preconditioner, extra) in enumerate(runs):
+        if preconditioners and preconditioner not in preconditioners:
+            continue
         r = run(gmpm, work, "table1_%d" % index, base + extra)
         print_run(label, r, "%10.4f" % r.get("max_energy_change", math.nan))
 
@@ -168,8 +173,9 @@ def main():
     parser.add_argument("--cells", default=None)
     parser.add_argument("--factors", default=None)
     parser.add_argument("--steps", type=int, default=8)
-    parser.add_argument("--preconditioners", default=",".join(PRECONDITIONERS),
-                        help="block and plate: comma-separated subset of " + ", ".join(PRECONDITIONERS))
+    parser.add_argument("--preconditioners", default=None,
+                        help="comma-separated subset of " + ", ".join(PRECONDITIONERS) +
+                        " (table1: also none; default: all)")
     parser.add_argument("--rebuild", type=int, default=1,
                         help="table1: Preconditioner rebuild interval")
     parser.add_argument("--threshold", type=float, default=0,
@@ -178,14 +184,15 @@ def main():
     gmpm = build_gmpm()
     with tempfile.TemporaryDirectory() as work:
         if args.which == "table1":
-            table1(gmpm, work, int(args.cells or 64), args.rebuild, args.threshold)
+            table1(gmpm, work, int(args.cells or 64), args.rebuild, args.threshold,
+                   args.preconditioners.split(",") if args.preconditioners else None)
         elif args.which == "block":
             block(gmpm, work, [int(c) for c in (args.cells or "100,200,400").split(",")],
                   [float(k) for k in (args.factors or "10,25,50,100,400").split(",")],
-                  args.steps, args.preconditioners.split(","))
+                  args.steps, (args.preconditioners or ",".join(PRECONDITIONERS)).split(","))
         else:
             plate(gmpm, work, [float(k) for k in (args.factors or "25,50,100,400").split(",")],
-                  args.steps, args.preconditioners.split(","))
+                  args.steps, (args.preconditioners or ",".join(PRECONDITIONERS)).split(","))
 
 
 if __name__ == "__main__":

@@ -9,9 +9,16 @@
 //   P^T A P is symmetric where A is (A replaced by (A + A^T) / 2);
 // - the V-cycle as a stand-alone solver, x += V (b - A x), reduces the
 //   residual by a factor below 0.2 per cycle (measured 0.17), and the
-//   factor does not grow from 32^2 to 128^2 cells.
+//   factor does not grow from 32^2 to 128^2 cells;
+// - the incomplete LU ILU(k) of the same Jacobian: on one rank, with the
+//   fill level of the block's graph bandwidth (16), it is the exact LU, A
+//   ILU^-1 b = b to round-off (measured 1.4e-15); as a stand-alone solver
+//   ILU(0) reduces the residual by a factor below 0.5 per iteration
+//   (measured 0.44) and ILU(2) by less (0.15). On two ranks, where each
+//   rank factors its own rows, every factor is below 0.65 (0.58-0.60).
 
 #include <gmpm/integrators/theta_residual.h>
+#include <gmpm/solvers/incomplete_lu.h>
 #include <gmpm/solvers/multigrid.h>
 #include <gmpm/solvers/probed_jacobian.h>
 
@@ -200,6 +207,45 @@ main(int argc, char **argv)
           << check(max_abs(*skew) < 1e-14 * max_abs(coarse)) << std::endl;
   delete symmetric;
   delete skew;
+
+  // ILU(k): the exact LU at the fill of the graph's bandwidth (on one
+  // rank; on several each rank factors its own rows), and a converging
+  // stand-alone iteration at fill 0 and 2.
+  const bool   one_rank = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1;
+  const double bound    = one_rank ? 0.5 : 0.65;
+  double       factor_0 = 0;
+  for (const unsigned int k : {0u, 2u, 16u})
+    {
+      const auto ilu = gmpm::solvers::incomplete_lu(*block.jacobian, k);
+      const std::vector<double> b = pseudo_random(*block.jacobian, 5);
+      std::vector<double>       z(n), Az;
+      Epetra_Vector B(View, A.RowMap(), const_cast<double *>(b.data()));
+      Epetra_Vector Z(View, A.RowMap(), z.data());
+      ilu->ApplyInverse(B, Z);
+      block.jacobian->vmult(z, Az);
+      for (unsigned int i = 0; i < n; ++i)
+        Az[i] -= b[i];
+      const double defect = norm(Az) / norm(b);
+      const double factor = convergence_factor(*block.jacobian, *ilu);
+      deallog << "ILU(" << k << ") " << std::setprecision(2);
+      if (k == 16 && one_rank)
+        deallog << "is the exact LU, ||A ILU^-1 b - b|| / ||b|| < 1e-12: "
+                << check(defect < 1e-12) << " (" << defect << ")";
+      else if (k == 16)
+        deallog << "of each rank's rows, stand-alone factor < " << bound << ": "
+                << check(factor < bound) << " (" << factor << ")";
+      else
+        {
+          deallog << "stand-alone factor "
+                  << (k == 0 ? "< " + std::to_string(bound).substr(0, 4) +
+                                 ": " + check(factor < bound) :
+                               std::string("below that of ILU(0): ") +
+                                 check(factor < factor_0))
+                  << " (" << factor << ")";
+          factor_0 = (k == 0 ? factor : factor_0);
+        }
+      deallog << std::setprecision(6) << std::endl;
+    }
 
   // Stand-alone V-cycle (16^2 has too few unknowns for a coarse level).
   double first = 0;

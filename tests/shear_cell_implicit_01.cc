@@ -1,13 +1,14 @@
 // The implicit shear cell (prm/shear_cell_implicit.prm: 80 von Mises HMX
 // disks sheared between attached walls, theta = 1/2, dt <= 10 dt_exp, at
 // most 10 Newton and 20 GMRES iterations with the polynomial line search,
-// the sparse LU of the Jacobian composed by iterate, volume weighting
+// the incomplete LU of the Jacobian composed by iterate, volume weighting
 // relaxed over tau_V = 0.25 dx / c) over its first 0.3 us, while the
 // grains begin to yield at their contacts (issue 13). With Table VII's 5
 // Newton and 5 GMRES iterations, full steps and weighted Jacobi, Newton
 // fails from t = 0.119 us on and dt is halved 20 times by 0.3 us; with
 // the scene's settings not once (measured: 52 steps, 2.14 Newton
-// iterations per step, 5.6 GMRES iterations per Newton iteration).
+// iterations per step, 6.8 GMRES iterations per Newton iteration; 5.6
+// with the exact LU).
 // Checked: the end is reached with every step converged (||F|| / F_scale
 // < 1e-6) and no halving, the grains have yielded (plastic dissipation >
 // 0) and the energy ledger of Eq. (85) closes to 2e-3 (measured 7.2e-4).

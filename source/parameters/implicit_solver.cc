@@ -89,7 +89,7 @@ namespace gmpm
                           Patterns::Selection("none|weighted Jacobi|"
                                               "multilevel|"
                                               "algebraic multigrid|geometric "
-                                              "multigrid|direct"),
+                                              "multigrid|direct|incomplete LU"),
                           "Right preconditioner of GMRES, Eq. (107), of the "
                           "residual chosen by Preconditioner coupling: none; "
                           "weighted Jacobi sweeps (112) on that residual "
@@ -123,7 +123,14 @@ namespace gmpm
                           "inverse on the probed branch; its cost grows "
                           "faster than the unknowns (fill-in) and the matrix "
                           "is factorized on one rank, so it suits 2D scenes "
-                          "of up to about 1e5 unknowns. Without a "
+                          "of up to about 1e5 unknowns. Or incomplete LU: "
+                          "ILU(k) (Trilinos Ifpack) of the same Jacobian, "
+                          "k = Incomplete LU fill level; its factors have "
+                          "about as many entries as the Jacobian, so it "
+                          "costs a fraction of direct where the contact "
+                          "operator is recomposed often, for a few more "
+                          "GMRES iterations; on several ranks each rank "
+                          "factors its own rows. Without a "
                           "preconditioner, GMRES barely "
                           "reduces the rows of nodes with tiny mass at grain "
                           "edges.");
@@ -143,7 +150,8 @@ namespace gmpm
           "classes) separately: 9 dim residual evaluations in 2D (27 dim in "
           "3D) times the number of classes, about 2 for two bodies and up to "
           "7 for a 2D packing. Contact by iterate (geometric or algebraic "
-          "multigrid or direct only) is the same operator at every Newton iterate: the "
+          "multigrid, direct or incomplete LU only) is the same operator at "
+          "every Newton iterate: the "
           "grains' Jacobian without contact and walls is probed as per grain "
           "(9 dim evaluations in 2D, once per Preconditioner rebuild "
           "interval), and in every Newton iteration it is composed with the "
@@ -188,6 +196,15 @@ namespace gmpm
                           "has an odd number of cells, and for the "
                           "geometric multigrid when the coarsest level has "
                           "at most 500 unknowns.");
+        prm.declare_entry("Incomplete LU fill level",
+                          "0",
+                          Patterns::Integer(0),
+                          "k of ILU(k) for Preconditioner = incomplete LU: "
+                          "the factors keep the entries within k levels of "
+                          "fill of the Jacobian's graph (0: its own "
+                          "pattern); larger k gives fewer GMRES iterations "
+                          "for a costlier factorization, and at the "
+                          "bandwidth of the graph (in nodes) the exact LU.");
         prm.declare_entry("Preconditioner rebuild interval",
                           "1",
                           Patterns::Integer(1),
@@ -288,7 +305,8 @@ namespace gmpm
           {"multilevel", Preconditioner::multilevel},
           {"algebraic multigrid", Preconditioner::algebraic_multigrid},
           {"geometric multigrid", Preconditioner::geometric_multigrid},
-          {"direct", Preconditioner::direct}};
+          {"direct", Preconditioner::direct},
+          {"incomplete LU", Preconditioner::incomplete_lu}};
         preconditioner = preconditioners.at(preconditioner_name);
         const std::map<std::string, PreconditionerCoupling> couplings{
           {"per grain", PreconditionerCoupling::per_grain},
@@ -300,16 +318,18 @@ namespace gmpm
                   PreconditionerCoupling::contact_by_iterate ||
                 preconditioner == Preconditioner::geometric_multigrid ||
                 preconditioner == Preconditioner::algebraic_multigrid ||
-                preconditioner == Preconditioner::direct,
+                preconditioner == Preconditioner::direct ||
+                preconditioner == Preconditioner::incomplete_lu,
               "Preconditioner coupling",
               "contact by iterate needs Preconditioner = geometric multigrid, "
-              "algebraic multigrid or direct (it composes an assembled "
-              "matrix).");
+              "algebraic multigrid, direct or incomplete LU (it composes an "
+              "assembled matrix).");
         multigrid_levels = prm.get_integer("Multigrid levels");
         check(multigrid_levels >= 2 ||
                 preconditioner != Preconditioner::geometric_multigrid,
               "Multigrid levels",
               "must be >= 2 for the geometric multigrid.");
+        incomplete_lu_fill_level  = prm.get_integer("Incomplete LU fill level");
         jacobi_sweeps             = prm.get_integer("Jacobi sweeps");
         jacobi_weight             = prm.get_double("Jacobi weight");
         multilevel_post_smoothing = prm.get_bool("Multilevel post-smoothing");

@@ -1,4 +1,5 @@
 #include <gmpm/solvers/flexible_gmres.h>
+#include <gmpm/solvers/incomplete_lu.h>
 #include <gmpm/solvers/multigrid.h>
 #include <gmpm/solvers/newton_krylov.h>
 #include <gmpm/solvers/probed_jacobian.h>
@@ -588,6 +589,9 @@ namespace gmpm
               case parameters::Preconditioner::direct:
                 // One level: the coarsest solve of the V-cycle, on J itself.
                 return geometric_multigrid(jacobian, residual.system, 1);
+              case parameters::Preconditioner::incomplete_lu:
+                return incomplete_lu(jacobian,
+                                     parameters.incomplete_lu_fill_level);
               default:
                 return geometric_multigrid(jacobian,
                                            residual.system,

@@ -42,7 +42,12 @@ namespace gmpm
        * Sparse LU (Amesos KLU) of the probed Jacobian: exact on the probed
        * branch.
        */
-      direct
+      direct,
+      /**
+       * Incomplete LU ILU(k) (Trilinos Ifpack) of the probed Jacobian: the
+       * factors keep the entries within k levels of fill.
+       */
+      incomplete_lu
     };
 
     /** How far along the Newton direction each iterate goes (NOX). */
@@ -115,6 +120,8 @@ namespace gmpm
       /** Most levels of the geometric multigrid or of the multilevel
        *  V-cycle, the fine one included. */
       unsigned int multigrid_levels;
+      /** k of ILU(k) for Preconditioner = incomplete LU. */
+      unsigned int incomplete_lu_fill_level;
       /** Steps between probings of the preconditioner. */
       unsigned int rebuild_interval;
       /** GMRES iterations per Newton iteration in a step above which the
