@@ -208,44 +208,44 @@ main(int argc, char **argv)
   delete symmetric;
   delete skew;
 
-  // ILU(k): the exact LU at the fill of the graph's bandwidth (on one
-  // rank; on several each rank factors its own rows), and a converging
-  // stand-alone iteration at fill 0 and 2.
+  // ILU(k): a converging stand-alone iteration at fill 0 and 2, and the
+  // exact LU at the fill of the graph's bandwidth (on one rank; on several
+  // each rank factors its own rows).
   const bool   one_rank = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1;
   const double bound    = one_rank ? 0.5 : 0.65;
-  double       factor_0 = 0;
-  for (const unsigned int k : {0u, 2u, 16u})
+  const auto   ilu_factor = [&](const unsigned int k) {
+    return convergence_factor(*block.jacobian,
+                              *gmpm::solvers::incomplete_lu(*block.jacobian,
+                                                            k));
+  };
+  const double factor_0 = ilu_factor(0), factor_2 = ilu_factor(2);
+  deallog << std::setprecision(2) << "ILU(0) stand-alone factor < " << bound
+          << ": " << check(factor_0 < bound) << " (" << factor_0 << ")"
+          << std::endl;
+  deallog << "ILU(2) stand-alone factor below that of ILU(0): "
+          << check(factor_2 < factor_0) << " (" << factor_2 << ")" << std::endl;
+  if (one_rank)
     {
-      const auto ilu = gmpm::solvers::incomplete_lu(*block.jacobian, k);
-      const std::vector<double> b = pseudo_random(*block.jacobian, 5);
-      std::vector<double>       z(n), Az;
-      Epetra_Vector B(View, A.RowMap(), const_cast<double *>(b.data()));
-      Epetra_Vector Z(View, A.RowMap(), z.data());
-      ilu->ApplyInverse(B, Z);
+      const auto full       = gmpm::solvers::incomplete_lu(*block.jacobian, 16);
+      std::vector<double> b = pseudo_random(*block.jacobian, 5), z(n), Az;
+      Epetra_Vector       B(View, A.RowMap(), b.data());
+      Epetra_Vector       Z(View, A.RowMap(), z.data());
+      full->ApplyInverse(B, Z);
       block.jacobian->vmult(z, Az);
       for (unsigned int i = 0; i < n; ++i)
         Az[i] -= b[i];
       const double defect = norm(Az) / norm(b);
-      const double factor = convergence_factor(*block.jacobian, *ilu);
-      deallog << "ILU(" << k << ") " << std::setprecision(2);
-      if (k == 16 && one_rank)
-        deallog << "is the exact LU, ||A ILU^-1 b - b|| / ||b|| < 1e-12: "
-                << check(defect < 1e-12) << " (" << defect << ")";
-      else if (k == 16)
-        deallog << "of each rank's rows, stand-alone factor < " << bound << ": "
-                << check(factor < bound) << " (" << factor << ")";
-      else
-        {
-          deallog << "stand-alone factor "
-                  << (k == 0 ? "< " + std::to_string(bound).substr(0, 4) +
-                                 ": " + check(factor < bound) :
-                               std::string("below that of ILU(0): ") +
-                                 check(factor < factor_0))
-                  << " (" << factor << ")";
-          factor_0 = (k == 0 ? factor : factor_0);
-        }
-      deallog << std::setprecision(6) << std::endl;
+      deallog << "ILU(16) is the exact LU, ||A ILU^-1 b - b|| / ||b|| < 1e-12: "
+              << check(defect < 1e-12) << " (" << defect << ")" << std::endl;
     }
+  else
+    {
+      const double factor_16 = ilu_factor(16);
+      deallog << "ILU(16) of each rank's rows, stand-alone factor < " << bound
+              << ": " << check(factor_16 < bound) << " (" << factor_16 << ")"
+              << std::endl;
+    }
+  deallog << std::setprecision(6);
 
   // Stand-alone V-cycle (16^2 has too few unknowns for a coarse level).
   double first = 0;

@@ -548,9 +548,10 @@ namespace gmpm
 
 
       /**
-       * One multigrid V-cycle on the Jacobian of the preconditioned residual,
-       * assembled by probing (ProbedJacobian) at the first Newton iterate
-       * after the state became invalid.
+       * One multigrid V-cycle, or the sparse LU or incomplete LU solve, on
+       * the Jacobian of the preconditioned residual, assembled by probing
+       * (ProbedJacobian) at the first Newton iterate after the state became
+       * invalid.
        */
       class MultigridPreconditioner : public ProbedPreconditioner
       {
