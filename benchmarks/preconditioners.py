@@ -15,8 +15,9 @@ table1: Table I of the paper: the rebounding grain
 t = 0.5 us, at most 10 Krylov vectors: no preconditioner, weighted Jacobi
 (the paper's one level), the paper's multilevel V-cycle with 1 to 6 levels
 (1 = weighted Jacobi) and with post-smoothing (2 to 6 levels), algebraic
-multigrid, geometric multigrid with 2 to 6 levels and incomplete LU
-(ILU(0)); with --preconditioners only the rows of those.
+multigrid, geometric multigrid with 2 to 6 levels (Chebyshev and ILU(0)
+smoothing) and incomplete LU (ILU(0)); with --preconditioners only the
+rows of those.
 
 block: mesh and step independence on the settling block
 (benchmarks/settling_block.prm): the block of n x n cells (2 x 2 points per
@@ -44,7 +45,7 @@ import tempfile
 
 from gmpm_runs import TOP, build_gmpm, run as run_gmpm
 PRECONDITIONERS = ["weighted Jacobi", "multilevel", "multilevel post-smoothed", "algebraic multigrid",
-                   "geometric multigrid", "incomplete LU"]
+                   "geometric multigrid", "geometric multigrid ILU-smoothed", "incomplete LU"]
 
 
 def substitute(text, key, value):
@@ -76,12 +77,17 @@ def print_run(label, r, extra=""):
 
 def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None, threshold=None):
     """The Implicit solver subsection; "multilevel post-smoothed" is the
-    multilevel V-cycle with Multilevel post-smoothing = true."""
+    multilevel V-cycle with Multilevel post-smoothing = true, "geometric
+    multigrid ILU-smoothed" the geometric multigrid with Multigrid smoother
+    = incomplete LU."""
     post = preconditioner == "multilevel post-smoothed"
+    ilu_smoothed = preconditioner == "geometric multigrid ILU-smoothed"
     text = "\nsubsection Implicit solver\n  set Preconditioner = %s\n" % (
-        "multilevel" if post else preconditioner)
+        "multilevel" if post else "geometric multigrid" if ilu_smoothed else preconditioner)
     if post:
         text += "  set Multilevel post-smoothing = true\n"
+    if ilu_smoothed:
+        text += "  set Multigrid smoother = incomplete LU\n"
     if coupling:
         text += "  set Preconditioner coupling = %s\n" % coupling
     if rebuild:
@@ -117,6 +123,10 @@ def table1(gmpm, work, cells, rebuild, threshold, preconditioners):
              solver("algebraic multigrid", krylov=10, rebuild=rebuild, threshold=threshold))]
     runs += [("geometric multigrid, %d levels" % l, "geometric multigrid",
               solver("geometric multigrid", l, 10, rebuild, threshold=threshold))
+             for l in range(2, 7)]
+    runs += [("geometric multigrid ILU(0)-smoothed, %d levels" % l,
+              "geometric multigrid ILU-smoothed",
+              solver("geometric multigrid ILU-smoothed", l, 10, rebuild, threshold=threshold))
              for l in range(2, 7)]
     runs += [("incomplete LU, ILU(0)", "incomplete LU",
               solver("incomplete LU", krylov=10, rebuild=rebuild, threshold=threshold))]

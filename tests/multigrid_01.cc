@@ -15,7 +15,11 @@
 //   ILU^-1 b = b to round-off (measured 1.4e-15); as a stand-alone solver
 //   ILU(0) reduces the residual by a factor below 0.5 per iteration
 //   (measured 0.44) and ILU(2) by less (0.15). On two ranks, where each
-//   rank factors its own rows, every factor is below 0.65 (0.58-0.60).
+//   rank factors its own rows, every factor is below 0.65 (0.58-0.60);
+// - the V-cycle smoothed by ILU(0) instead of Chebyshev (Multigrid smoother
+//   = incomplete LU): factor below 0.05 on one rank (measured 0.037-0.041),
+//   below 0.25 on two (0.20-0.21: each rank factors its own rows), and not
+//   growing from 32^2 to 128^2 cells.
 
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/solvers/incomplete_lu.h>
@@ -119,10 +123,13 @@ max_abs(const Epetra_CrsMatrix &A)
 
 /** The stand-alone V-cycle's convergence factor on the block. */
 double
-convergence_factor(Block &block)
+convergence_factor(Block                                    &block,
+                   const gmpm::parameters::MultigridSmoother smoother)
 {
-  const auto V =
-    gmpm::solvers::geometric_multigrid(*block.jacobian, *block.residual, 10);
+  const auto V = gmpm::solvers::geometric_multigrid(*block.jacobian,
+                                                    *block.residual,
+                                                    10,
+                                                    smoother);
   return convergence_factor(*block.jacobian, *V);
 }
 
@@ -247,18 +254,33 @@ main(int argc, char **argv)
     }
   deallog << std::setprecision(6);
 
-  // Stand-alone V-cycle (16^2 has too few unknowns for a coarse level).
-  double first = 0;
+  // Stand-alone V-cycle (16^2 has too few unknowns for a coarse level),
+  // smoothed by Chebyshev and by ILU(0).
+  using gmpm::parameters::MultigridSmoother;
+  const double ilu_bound = one_rank ? 0.05 : 0.25;
+  double       first = 0, first_ilu = 0;
   for (const unsigned int cells : {32u, 64u, 128u})
     {
       Block        b(cells);
-      const double factor = convergence_factor(b);
+      const double factor = convergence_factor(b, MultigridSmoother::chebyshev);
+      const double factor_ilu =
+        convergence_factor(b, MultigridSmoother::incomplete_lu);
       if (cells == 32)
-        first = factor;
+        {
+          first     = factor;
+          first_ilu = factor_ilu;
+        }
       deallog << cells
               << "^2 cells: V-cycle factor < 0.2: " << check(factor < 0.2)
               << ", not above 1.1 x that of 32^2: "
               << check(factor <= 1.1 * first) << " (" << std::setprecision(2)
               << factor << ")" << std::setprecision(6) << std::endl;
+      deallog << std::setprecision(2) << cells
+              << "^2 cells: ILU(0)-smoothed V-cycle factor < " << ilu_bound
+              << ": " << check(factor_ilu < ilu_bound)
+              << ", not above 1.1 x that of 32^2: "
+              << check(factor_ilu <= 1.1 * first_ilu) << " ("
+              << std::setprecision(2) << factor_ilu << ")"
+              << std::setprecision(6) << std::endl;
     }
 }

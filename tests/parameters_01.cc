@@ -133,6 +133,10 @@ main(int argc, char **argv)
       with("set End time",
            "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
            "Preconditioner = geometric multigrid\n  set Multigrid levels = 1"));
+  run("probed Jacobian without an assembled one",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
+           "Krylov operator = probed Jacobian"));
   run("uGIMP across periodic sides",
       with("set End time",
            "  set End time = 0.1\nend\nsubsection Boundary\n  set Left = "

@@ -63,6 +63,7 @@ namespace gmpm
         totals.preconditioner_builds += attempt.preconditioner_builds;
         totals.preconditioner_compositions +=
           attempt.preconditioner_compositions;
+        totals.matrix_free_fallbacks += attempt.matrix_free_fallbacks;
         totals.relative_residual = attempt.relative_residual;
         // A converged iterate can still compress a point to V <= 0 (39)
         // through a node of tiny mass, whose velocity error the mass-
@@ -92,6 +93,10 @@ namespace gmpm
     if (parameters.rebuild_threshold > 0 &&
         totals.linear_iterations >
           parameters.rebuild_threshold * totals.newton_iterations)
+      steps_since_probing = parameters.rebuild_interval;
+    // So is a probed Jacobian that stopped contracting Newton (the solve
+    // went on matrix-free).
+    if (totals.matrix_free_fallbacks > 0)
       steps_since_probing = parameters.rebuild_interval;
     TimerOutput::Scope t(context.timer, "implicit commit");
     // The converged attempt's residual: same dt and unknowns.

@@ -84,6 +84,33 @@ namespace gmpm
                           "b in the finite-difference step of J r, Eqs. "
                           "(101)-(102): eps r has the size b (mean |v| + "
                           "V_char) (-), > 0.");
+        prm.declare_entry(
+          "Krylov operator",
+          "matrix-free",
+          Patterns::Selection("matrix-free|probed Jacobian"),
+          "The product J r of GMRES in the Newton equations (97): "
+          "matrix-free = the finite difference (101) of the Newton residual "
+          "about the iterate, one residual evaluation per GMRES iteration "
+          "(the paper's Jacobian-free Newton-Krylov); probed Jacobian = the "
+          "sparse product with the Jacobian the preconditioner is built on "
+          "(Preconditioner = algebraic multigrid, geometric multigrid, "
+          "direct or incomplete LU; with Preconditioner coupling = per grain "
+          "the Jacobian of the simplified residual (114), which ignores "
+          "contact between grains). That matrix is as old as the "
+          "preconditioner (Preconditioner rebuild interval), so Newton "
+          "converges linearly instead of quadratically, to the same "
+          "Tolerance; it pays where the Jacobian changes little between "
+          "rebuilds (one grain, smooth loading). A Newton iteration that "
+          "reduces ||F|| by less than Probed Jacobian contraction switches "
+          "the rest of that solve to matrix-free and the next step probes "
+          "again.");
+        prm.declare_entry(
+          "Probed Jacobian contraction",
+          "0.5",
+          Patterns::Double(0),
+          "With Krylov operator = probed Jacobian: the largest ||F_k+1|| / "
+          "||F_k|| of a Newton iteration before the solve goes on "
+          "matrix-free (-), 0 < c < 1.");
         prm.declare_entry("Preconditioner",
                           "weighted Jacobi",
                           Patterns::Selection("none|weighted Jacobi|"
@@ -196,6 +223,18 @@ namespace gmpm
                           "has an odd number of cells, and for the "
                           "geometric multigrid when the coarsest level has "
                           "at most 500 unknowns.");
+        prm.declare_entry(
+          "Multigrid smoother",
+          "Chebyshev",
+          Patterns::Selection("Chebyshev|incomplete LU"),
+          "Smoother of Preconditioner = geometric multigrid on every level "
+          "but the coarsest: Chebyshev, degree 2 on [lambda_max / 7, 1.1 "
+          "lambda_max] of D^-1 A (lambda_max by power iteration), the same "
+          "V-cycle on any number of ranks; or incomplete LU, one ILU(k) "
+          "application of the level's operator (k = Incomplete LU fill "
+          "level) before and after the coarse correction, a stronger "
+          "smoother for about the same cost, but each rank factors its own "
+          "rows, so the V-cycle depends on the partition.");
         prm.declare_entry("Incomplete LU fill level",
                           "0",
                           Patterns::Integer(0),
@@ -298,6 +337,15 @@ namespace gmpm
               "must satisfy 0 < gamma < 1.");
         perturbation = prm.get_double("Perturbation");
         check(perturbation > 0, "Perturbation", "must be > 0.");
+        krylov_operator = prm.get("Krylov operator") == "matrix-free" ?
+                            KrylovOperator::matrix_free :
+                            KrylovOperator::probed_jacobian;
+        probed_jacobian_contraction =
+          prm.get_double("Probed Jacobian contraction");
+        check(probed_jacobian_contraction > 0 &&
+                probed_jacobian_contraction < 1,
+              "Probed Jacobian contraction",
+              "must satisfy 0 < c < 1.");
         const std::string preconditioner_name = prm.get("Preconditioner");
         const std::map<std::string, Preconditioner> preconditioners{
           {"none", Preconditioner::none},
@@ -314,24 +362,36 @@ namespace gmpm
           {"contact by iterate", PreconditionerCoupling::contact_by_iterate}};
         preconditioner_coupling =
           couplings.at(prm.get("Preconditioner coupling"));
+        // The preconditioners that assemble the Jacobian (ProbedJacobian).
+        const bool assembles_jacobian =
+          preconditioner == Preconditioner::geometric_multigrid ||
+          preconditioner == Preconditioner::algebraic_multigrid ||
+          preconditioner == Preconditioner::direct ||
+          preconditioner == Preconditioner::incomplete_lu;
+        const std::string assembling =
+          " needs Preconditioner = geometric multigrid, algebraic multigrid, "
+          "direct or incomplete LU (the preconditioners that assemble the "
+          "Jacobian).";
         check(preconditioner_coupling !=
                   PreconditionerCoupling::contact_by_iterate ||
-                preconditioner == Preconditioner::geometric_multigrid ||
-                preconditioner == Preconditioner::algebraic_multigrid ||
-                preconditioner == Preconditioner::direct ||
-                preconditioner == Preconditioner::incomplete_lu,
+                assembles_jacobian,
               "Preconditioner coupling",
-              "contact by iterate needs Preconditioner = geometric multigrid, "
-              "algebraic multigrid, direct or incomplete LU (it composes an "
-              "assembled matrix).");
+              "contact by iterate" + assembling);
+        check(krylov_operator != KrylovOperator::probed_jacobian ||
+                assembles_jacobian,
+              "Krylov operator",
+              "probed Jacobian" + assembling);
         multigrid_levels = prm.get_integer("Multigrid levels");
         check(multigrid_levels >= 2 ||
                 preconditioner != Preconditioner::geometric_multigrid,
               "Multigrid levels",
               "must be >= 2 for the geometric multigrid.");
-        incomplete_lu_fill_level  = prm.get_integer("Incomplete LU fill level");
-        jacobi_sweeps             = prm.get_integer("Jacobi sweeps");
-        jacobi_weight             = prm.get_double("Jacobi weight");
+        incomplete_lu_fill_level = prm.get_integer("Incomplete LU fill level");
+        multigrid_smoother = prm.get("Multigrid smoother") == "Chebyshev" ?
+                               MultigridSmoother::chebyshev :
+                               MultigridSmoother::incomplete_lu;
+        jacobi_sweeps      = prm.get_integer("Jacobi sweeps");
+        jacobi_weight      = prm.get_double("Jacobi weight");
         multilevel_post_smoothing = prm.get_bool("Multilevel post-smoothing");
         check(jacobi_weight > 0 && jacobi_weight <= 1,
               "Jacobi weight",

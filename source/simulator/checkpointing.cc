@@ -72,7 +72,8 @@ namespace gmpm
               << time_step_controller;
       archive << summary.max_relative_energy_change << summary.newton_iterations
               << summary.linear_iterations << summary.residual_evaluations
-              << summary.preconditioner_builds << summary.halvings;
+              << summary.preconditioner_builds << summary.halvings
+              << summary.matrix_free_fallbacks;
       const bool accumulating = accumulated_histogram != nullptr;
       archive << accumulating;
       if (accumulating)
@@ -119,7 +120,7 @@ namespace gmpm
     archive >> summary.max_relative_energy_change >>
       summary.newton_iterations >> summary.linear_iterations >>
       summary.residual_evaluations >> summary.preconditioner_builds >>
-      summary.halvings;
+      summary.halvings >> summary.matrix_free_fallbacks;
     bool accumulating = false;
     archive >> accumulating;
     accumulated_histogram.reset();

@@ -491,6 +491,7 @@ namespace gmpm
                          0,
                          0,
                          0,
+                         0,
                          0};
     next_output = prm.output.output_interval;
   }
@@ -557,6 +558,7 @@ namespace gmpm
     summary.residual_evaluations += report.solver.residual_evaluations;
     summary.preconditioner_builds += report.solver.preconditioner_builds;
     summary.halvings += report.failed_attempts.size();
+    summary.matrix_free_fallbacks += report.solver.matrix_free_fallbacks;
     time += dt;
     ++step;
     const bool finished =
@@ -689,7 +691,13 @@ namespace gmpm
                   0.)
             << ", residual evaluations " << summary.residual_evaluations
             << ", preconditioner builds " << summary.preconditioner_builds
-            << ", dt halvings " << summary.halvings << std::endl;
+            << ", dt halvings " << summary.halvings
+            << (prm.implicit_solver.krylov_operator ==
+                    parameters::KrylovOperator::probed_jacobian ?
+                  ", matrix-free fallbacks " +
+                    std::to_string(summary.matrix_free_fallbacks) :
+                  std::string())
+            << std::endl;
     timer.print_summary();
     // Last, so that a run's final lines say what its energy error is.
     pcout << EnergyLedger::describe_energy_change(ledger.totals(communicator),

@@ -13,9 +13,16 @@ namespace gmpm
     std::unique_ptr<Epetra_Operator>
     incomplete_lu(const ProbedJacobian &jacobian, const unsigned int fill_level)
     {
+      return incomplete_lu(jacobian.matrix(), fill_level);
+    }
+
+
+    std::unique_ptr<Epetra_Operator>
+    incomplete_lu(const Epetra_CrsMatrix &A, const unsigned int fill_level)
+    {
       Ifpack                                 factory;
-      std::unique_ptr<Ifpack_Preconditioner> ilu(factory.Create(
-        "ILU", const_cast<Epetra_CrsMatrix *>(&jacobian.matrix()), 0));
+      std::unique_ptr<Ifpack_Preconditioner> ilu(
+        factory.Create("ILU", const_cast<Epetra_CrsMatrix *>(&A), 0));
       AssertThrow(ilu, dealii::ExcInternalError());
       Teuchos::ParameterList list;
       list.set("fact: level-of-fill", int(fill_level));
@@ -23,7 +30,7 @@ namespace gmpm
       AssertThrow(ilu->Initialize() == 0, dealii::ExcInternalError());
       AssertThrow(ilu->Compute() == 0,
                   dealii::ExcMessage(
-                    "The incomplete LU factorization of the probed Jacobian "
+                    "The incomplete LU factorization of a probed Jacobian "
                     "failed (a zero pivot)."));
       return ilu;
     }

@@ -1,3 +1,4 @@
+#include <gmpm/solvers/incomplete_lu.h>
 #include <gmpm/solvers/multigrid.h>
 
 #include <deal.II/base/exceptions.h>
@@ -309,9 +310,11 @@ namespace gmpm
       class GeometricMultigrid : public Epetra_Operator
       {
       public:
-        GeometricMultigrid(const ProbedJacobian  &jacobian,
-                           const NonlinearSystem &system,
-                           const unsigned int     max_levels)
+        GeometricMultigrid(const ProbedJacobian               &jacobian,
+                           const NonlinearSystem              &system,
+                           const unsigned int                  max_levels,
+                           const parameters::MultigridSmoother smoother,
+                           const unsigned int                  fill_level)
           : fine(jacobian.matrix())
         {
           std::vector<Location> locations(system.n_local_unknowns());
@@ -347,25 +350,29 @@ namespace gmpm
               lattice   = P.lattice;
             }
           for (unsigned int l = 0; l + 1 < levels.size(); ++l)
-            {
-              Level       &level  = levels[l];
-              const double lambda = largest_eigenvalue(operator_of(l));
-              for (const bool zero_start : {true, false})
-                {
-                  auto smoother =
-                    std::make_shared<Ifpack_Chebyshev>(&operator_of(l));
-                  Teuchos::ParameterList list;
-                  list.set("chebyshev: degree", 2);
-                  list.set("chebyshev: max eigenvalue", 1.1 * lambda);
-                  list.set("chebyshev: ratio eigenvalue", 7.);
-                  list.set("chebyshev: zero starting solution", zero_start);
-                  smoother->SetParameters(list);
-                  smoother->Initialize();
-                  smoother->Compute();
-                  (zero_start ? level.pre_smoother : level.post_smoother) =
-                    smoother;
-                }
-            }
+            if (smoother == parameters::MultigridSmoother::incomplete_lu)
+              levels[l].incomplete_lu =
+                incomplete_lu(operator_of(l), fill_level);
+            else
+              {
+                Level       &level  = levels[l];
+                const double lambda = largest_eigenvalue(operator_of(l));
+                for (const bool zero_start : {true, false})
+                  {
+                    auto smoother =
+                      std::make_shared<Ifpack_Chebyshev>(&operator_of(l));
+                    Teuchos::ParameterList list;
+                    list.set("chebyshev: degree", 2);
+                    list.set("chebyshev: max eigenvalue", 1.1 * lambda);
+                    list.set("chebyshev: ratio eigenvalue", 7.);
+                    list.set("chebyshev: zero starting solution", zero_start);
+                    smoother->SetParameters(list);
+                    smoother->Initialize();
+                    smoother->Compute();
+                    (zero_start ? level.pre_smoother : level.post_smoother) =
+                      smoother;
+                  }
+              }
           const Epetra_CrsMatrix &coarsest = operator_of(levels.size() - 1);
           coarse_x       = std::make_unique<Epetra_Vector>(coarsest.RowMap());
           coarse_b       = std::make_unique<Epetra_Vector>(coarsest.RowMap());
@@ -459,6 +466,8 @@ namespace gmpm
           std::shared_ptr<Epetra_CrsMatrix> A;
           std::shared_ptr<Epetra_CrsMatrix> P;
           std::shared_ptr<Ifpack_Chebyshev> pre_smoother, post_smoother;
+          /** With the incomplete LU smoother, in place of the two. */
+          std::shared_ptr<Epetra_Operator> incomplete_lu;
         };
 
         const Epetra_CrsMatrix &
@@ -566,7 +575,10 @@ namespace gmpm
             }
           const Level            &level = levels[l];
           const Epetra_CrsMatrix &A     = operator_of(l);
-          level.pre_smoother->ApplyInverse(b, x);
+          if (level.incomplete_lu)
+            level.incomplete_lu->ApplyInverse(b, x);
+          else
+            level.pre_smoother->ApplyInverse(b, x);
           Epetra_Vector r(A.RowMap());
           A.Multiply(false, x, r);
           r.Update(1., b, -1.);
@@ -576,7 +588,17 @@ namespace gmpm
           cycle(l + 1, b_coarse, x_coarse);
           level.P->Multiply(false, x_coarse, r);
           x.Update(1., r, 1.);
-          level.post_smoother->ApplyInverse(b, x);
+          if (level.incomplete_lu)
+            {
+              // The post-smoothing x += ILU^-1 (b - A x).
+              A.Multiply(false, x, r);
+              r.Update(1., b, -1.);
+              Epetra_Vector z(A.RowMap());
+              level.incomplete_lu->ApplyInverse(r, z);
+              x.Update(1., z, 1.);
+            }
+          else
+            level.post_smoother->ApplyInverse(b, x);
         }
 
         const Epetra_CrsMatrix &fine;
@@ -595,11 +617,14 @@ namespace gmpm
 
 
     std::unique_ptr<Epetra_Operator>
-    geometric_multigrid(const ProbedJacobian  &jacobian,
-                        const NonlinearSystem &system,
-                        const unsigned int     max_levels)
+    geometric_multigrid(const ProbedJacobian               &jacobian,
+                        const NonlinearSystem              &system,
+                        const unsigned int                  max_levels,
+                        const parameters::MultigridSmoother smoother,
+                        const unsigned int                  fill_level)
     {
-      return std::make_unique<GeometricMultigrid>(jacobian, system, max_levels);
+      return std::make_unique<GeometricMultigrid>(
+        jacobian, system, max_levels, smoother, fill_level);
     }
   } // namespace solvers
 } // namespace gmpm

@@ -55,6 +55,14 @@ namespace gmpm
       int last_linear_iterations = -1;
       /** Jacobians composed by iterate so far. */
       unsigned int compositions = 0;
+
+      /** The Jacobian the multigrid hierarchy was last built on (null for
+       *  weighted Jacobi and the multilevel V-cycle). */
+      const ProbedJacobian *
+      assembled() const
+      {
+        return composed ? composed.get() : jacobian.get();
+      }
     };
 
 
@@ -332,18 +340,50 @@ namespace gmpm
       };
 
 
-      /** J r by the finite difference (101) about the Newton iterate. */
+      /**
+       * J r of the Newton equations (97): the finite difference (101) about
+       * the Newton iterate or, with Krylov operator = probed Jacobian, the
+       * product with the Jacobian the preconditioner was built on, until a
+       * Newton iteration reduces ||F|| by less than the contraction
+       * parameter; from then on in this solve, the finite difference.
+       */
       class JacobianOperator : public MatrixFreeOperator,
                                public NOX::Epetra::Interface::Jacobian
       {
       public:
-        using MatrixFreeOperator::MatrixFreeOperator;
+        JacobianOperator(const Epetra_Map                 &map,
+                         Residual                         &residual,
+                         const parameters::ImplicitSolver &parameters,
+                         const MPI_Comm                    communicator,
+                         const PreconditionerState::Data  &state)
+          : MatrixFreeOperator(map, residual, parameters, communicator)
+          , state(state)
+          , matrix_free(parameters.krylov_operator ==
+                        parameters::KrylovOperator::matrix_free)
+        {}
 
         bool
         computeJacobian(const Epetra_Vector &x, Epetra_Operator &) override
         {
           base_x = to_std(x);
           base_F = residual.residual_at(base_x);
+          if (!matrix_free)
+            {
+              double norm_squared = 0;
+              for (const double f : base_F)
+                norm_squared += f * f;
+              const double norm = std::sqrt(
+                dealii::Utilities::MPI::sum(norm_squared, communicator));
+              // An equal norm is the same iterate again (NOX may ask
+              // twice), not a Newton iteration.
+              if (last_norm >= 0 && norm != last_norm &&
+                  norm > parameters.probed_jacobian_contraction * last_norm)
+                {
+                  matrix_free = true;
+                  fell_back   = true;
+                }
+              last_norm = norm;
+            }
           return true;
         }
 
@@ -352,9 +392,19 @@ namespace gmpm
         {
           const std::vector<double> r = to_std(X);
           std::vector<double>       Jr;
-          difference(base_x, base_F, r, Jr, Kind::linearized);
+          if (!matrix_free && state.valid && state.assembled())
+            state.assembled()->vmult(r, Jr);
+          else
+            difference(base_x, base_F, r, Jr, Kind::linearized);
           copy_to(Jr, Y);
           return 0;
+        }
+
+        /** Whether this solve went on matrix-free. */
+        bool
+        fell_back_to_matrix_free() const
+        {
+          return fell_back;
         }
 
         int
@@ -365,7 +415,12 @@ namespace gmpm
         }
 
       private:
-        std::vector<double> base_x, base_F;
+        std::vector<double>              base_x, base_F;
+        const PreconditionerState::Data &state;
+        bool                             matrix_free;
+        bool                             fell_back = false;
+        /** ||F||_2 at the last iterate (-1 before the first). */
+        double last_norm = -1;
       };
 
 
@@ -596,7 +651,9 @@ namespace gmpm
               default:
                 return geometric_multigrid(jacobian,
                                            residual.system,
-                                           parameters.multigrid_levels);
+                                           parameters.multigrid_levels,
+                                           parameters.multigrid_smoother,
+                                           parameters.incomplete_lu_fill_level);
             }
         }
 
@@ -708,8 +765,8 @@ namespace gmpm
       linear.set("Tolerance", parameters.forcing_term); // Eq. (103)
 
       auto residual = Teuchos::rcp(new Residual(system));
-      auto jacobian = Teuchos::rcp(
-        new JacobianOperator(map, *residual, parameters, communicator));
+      auto jacobian = Teuchos::rcp(new JacobianOperator(
+        map, *residual, parameters, communicator, *state.data));
       Teuchos::RCP<ProbedPreconditioner> preconditioner;
       if (parameters.preconditioner ==
             parameters::Preconditioner::weighted_jacobi ||
@@ -757,6 +814,7 @@ namespace gmpm
       report.preconditioner_builds = state.n_builds() - builds_before;
       report.preconditioner_compositions =
         state.data->compositions - compositions_before;
+      report.matrix_free_fallbacks = jacobian->fell_back_to_matrix_free();
       const NOX::Abstract::Group &solution = solver->getSolutionGroup();
       report.relative_residual =
         solution.isF() ? solution.getNormF() / F_scale : NAN;

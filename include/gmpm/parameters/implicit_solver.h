@@ -50,6 +50,28 @@ namespace gmpm
       incomplete_lu
     };
 
+    /** The smoother of the geometric multigrid's levels. */
+    enum class MultigridSmoother
+    {
+      /** Chebyshev of degree 2 on [lambda_max / 7, 1.1 lambda_max]. */
+      chebyshev,
+      /** One incomplete LU application before and after the correction. */
+      incomplete_lu
+    };
+
+    /** The operator J of the Newton equations J dv = -F, Eq. (97), that
+     *  GMRES applies. */
+    enum class KrylovOperator
+    {
+      /** J r by the finite difference (101) of the Newton residual. */
+      matrix_free,
+      /**
+       * J r by the Jacobian the preconditioner is built on (probed, or
+       * composed by iterate), as old as the preconditioner.
+       */
+      probed_jacobian
+    };
+
     /** How far along the Newton direction each iterate goes (NOX). */
     enum class LineSearch
     {
@@ -108,7 +130,11 @@ namespace gmpm
       /** gamma in Eq. (103). */
       double forcing_term;
       /** b in the finite-difference step (102). */
-      double                 perturbation;
+      double         perturbation;
+      KrylovOperator krylov_operator;
+      /** With the probed Jacobian: the largest ||F_k+1|| / ||F_k|| of a
+       *  Newton iteration before the solve goes on matrix-free. */
+      double                 probed_jacobian_contraction;
       Preconditioner         preconditioner;
       PreconditionerCoupling preconditioner_coupling;
       unsigned int           jacobi_sweeps;
@@ -120,8 +146,10 @@ namespace gmpm
       /** Most levels of the geometric multigrid or of the multilevel
        *  V-cycle, the fine one included. */
       unsigned int multigrid_levels;
-      /** k of ILU(k) for Preconditioner = incomplete LU. */
-      unsigned int incomplete_lu_fill_level;
+      /** k of ILU(k) for Preconditioner = incomplete LU and the
+       *  incomplete LU smoother. */
+      unsigned int      incomplete_lu_fill_level;
+      MultigridSmoother multigrid_smoother;
       /** Steps between probings of the preconditioner. */
       unsigned int rebuild_interval;
       /** GMRES iterations per Newton iteration in a step above which the

@@ -50,6 +50,8 @@ namespace gmpm
     unsigned long long residual_evaluations;
     unsigned long long preconditioner_builds;
     unsigned long long halvings;
+    /** Solves that left the probed Jacobian for the matrix-free product. */
+    unsigned long long matrix_free_fallbacks;
   };
 
   /**

@@ -5,6 +5,8 @@
 
 #include <memory>
 
+class Epetra_CrsMatrix;
+class Epetra_CrsMatrix;
 class Epetra_Operator;
 
 namespace gmpm
@@ -24,6 +26,10 @@ namespace gmpm
     std::unique_ptr<Epetra_Operator>
     incomplete_lu(const ProbedJacobian &jacobian,
                   const unsigned int    fill_level);
+
+    /** The same of the matrix @p A, which must outlive it. */
+    std::unique_ptr<Epetra_Operator>
+    incomplete_lu(const Epetra_CrsMatrix &A, const unsigned int fill_level);
   } // namespace solvers
 } // namespace gmpm
 

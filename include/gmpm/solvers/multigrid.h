@@ -1,6 +1,7 @@
 #ifndef gmpm_solvers_multigrid_h
 #define gmpm_solvers_multigrid_h
 
+#include <gmpm/parameters/implicit_solver.h>
 #include <gmpm/solvers/nonlinear_system.h>
 #include <gmpm/solvers/probed_jacobian.h>
 
@@ -66,19 +67,24 @@ namespace gmpm
      * with the Prolongation P between them and the coarse operators
      * A_l+1 = P^T A_l P. The fixed unknowns (rows of the diagonal alone:
      * nodes a wall holds) are solved first and left out of the hierarchy.
-     * ApplyInverse() is one V-cycle from zero with a Chebyshev smoother of
-     * degree 2 on [lambda_max / 7, 1.1 lambda_max] of D^-1 A before and
-     * after the coarse correction on each level (lambda_max by power
-     * iteration) and a direct solve (Amesos KLU) on the coarsest.
+     * ApplyInverse() is one V-cycle from zero with a smoother before and
+     * after the coarse correction on each level and a direct solve (Amesos
+     * KLU) on the coarsest: by default Chebyshev of degree 2 on
+     * [lambda_max / 7, 1.1 lambda_max] of D^-1 A (lambda_max by power
+     * iteration), with which nothing depends on the partition, so 1 and N
+     * ranks give the same V-cycle to round-off; or one application of the
+     * level's ILU(@p fill_level) (incomplete_lu(), factored per rank).
      * Coarsening stops at @p max_levels levels or when the coarsest level
      * has at most 500 unknowns (@p max_levels = 1: the direct solve of the
-     * whole Jacobian). Nothing in it depends on the partition, so
-     * 1 and N ranks give the same V-cycle to round-off. Collective.
+     * whole Jacobian). Collective.
      */
     std::unique_ptr<Epetra_Operator>
-    geometric_multigrid(const ProbedJacobian  &jacobian,
-                        const NonlinearSystem &system,
-                        const unsigned int     max_levels);
+    geometric_multigrid(const ProbedJacobian               &jacobian,
+                        const NonlinearSystem              &system,
+                        const unsigned int                  max_levels,
+                        const parameters::MultigridSmoother smoother =
+                          parameters::MultigridSmoother::chebyshev,
+                        const unsigned int fill_level = 0);
   } // namespace solvers
 } // namespace gmpm
 

@@ -25,6 +25,9 @@ namespace gmpm
       /** With contact by iterate: Jacobians composed (and factorized or
        *  coarsened) at Newton iterates in this solve. */
       unsigned int preconditioner_compositions = 0;
+      /** With Krylov operator = probed Jacobian: solves that went on
+       *  matrix-free because an iteration did not contract ||F||. */
+      unsigned int matrix_free_fallbacks = 0;
       /** ||F||_2 / F_scale at the last iterate, Eq. (96). */
       double relative_residual = 0;
       /** Why the solve failed (empty if converged). */
