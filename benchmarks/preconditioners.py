@@ -45,7 +45,8 @@ import tempfile
 
 from gmpm_runs import TOP, build_gmpm, run as run_gmpm
 PRECONDITIONERS = ["weighted Jacobi", "multilevel", "multilevel post-smoothed", "algebraic multigrid",
-                   "geometric multigrid", "geometric multigrid ILU-smoothed", "incomplete LU"]
+                   "geometric multigrid", "geometric multigrid ILU-smoothed",
+                   "geometric multigrid probed Jacobian", "incomplete LU"]
 
 
 def substitute(text, key, value):
@@ -79,15 +80,20 @@ def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None
     """The Implicit solver subsection; "multilevel post-smoothed" is the
     multilevel V-cycle with Multilevel post-smoothing = true, "geometric
     multigrid ILU-smoothed" the geometric multigrid with Multigrid smoother
-    = incomplete LU."""
+    = incomplete LU, "geometric multigrid probed Jacobian" the geometric
+    multigrid with Krylov operator = probed Jacobian."""
     post = preconditioner == "multilevel post-smoothed"
     ilu_smoothed = preconditioner == "geometric multigrid ILU-smoothed"
+    probed = preconditioner == "geometric multigrid probed Jacobian"
     text = "\nsubsection Implicit solver\n  set Preconditioner = %s\n" % (
-        "multilevel" if post else "geometric multigrid" if ilu_smoothed else preconditioner)
+        "multilevel" if post else
+        "geometric multigrid" if ilu_smoothed or probed else preconditioner)
     if post:
         text += "  set Multilevel post-smoothing = true\n"
     if ilu_smoothed:
         text += "  set Multigrid smoother = incomplete LU\n"
+    if probed:
+        text += "  set Krylov operator = probed Jacobian\n"
     if coupling:
         text += "  set Preconditioner coupling = %s\n" % coupling
     if rebuild:
