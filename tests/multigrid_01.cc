@@ -279,8 +279,7 @@ main(int argc, char **argv)
               << "^2 cells: ILU(0)-smoothed V-cycle factor < " << ilu_bound
               << ": " << check(factor_ilu < ilu_bound)
               << ", not above 1.1 x that of 32^2: "
-              << check(factor_ilu <= 1.1 * first_ilu) << " ("
-              << std::setprecision(2) << factor_ilu << ")"
-              << std::setprecision(6) << std::endl;
+              << check(factor_ilu <= 1.1 * first_ilu) << " (" << factor_ilu
+              << ")" << std::setprecision(6) << std::endl;
     }
 }

@@ -6,7 +6,6 @@
 #include <memory>
 
 class Epetra_CrsMatrix;
-class Epetra_CrsMatrix;
 class Epetra_Operator;
 
 namespace gmpm
