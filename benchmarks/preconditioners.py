@@ -3,7 +3,7 @@
 rank:
 
     python3 benchmarks/preconditioners.py table1 [--cells 64] [--rebuild 1]
-        [--threshold 0] [--preconditioners P,Q]
+        [--threshold 0] [--footprint 'carry over'] [--preconditioners P,Q]
     python3 benchmarks/preconditioners.py block [--cells 100,200,400]
         [--factors 10,25,50,100,400] [--steps 8] [--preconditioners P,Q]
     python3 benchmarks/preconditioners.py plate [--factors 25,50,100,400]
@@ -17,7 +17,9 @@ t = 0.5 us, at most 10 Krylov vectors: no preconditioner, weighted Jacobi
 (1 = weighted Jacobi) and with post-smoothing (2 to 6 levels), algebraic
 multigrid, geometric multigrid with 2 to 6 levels (Chebyshev and ILU(0)
 smoothing) and incomplete LU (ILU(0)); with --preconditioners only the
-rows of those.
+rows of those. --footprint sets Preconditioner on footprint change for
+every row that allows it (not the multilevel V-cycle with coarse levels,
+which always rebuilds).
 
 block: mesh and step independence on the settling block
 (benchmarks/settling_block.prm): the block of n x n cells (2 x 2 points per
@@ -76,7 +78,8 @@ def print_run(label, r, extra=""):
     sys.stdout.flush()
 
 
-def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None, threshold=None):
+def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None, threshold=None,
+           footprint=None):
     """The Implicit solver subsection; "multilevel post-smoothed" is the
     multilevel V-cycle with Multilevel post-smoothing = true, "geometric
     multigrid ILU-smoothed" the geometric multigrid with Multigrid smoother
@@ -100,6 +103,8 @@ def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None
         text += "  set Preconditioner rebuild interval = %d\n" % rebuild
     if threshold:
         text += "  set Preconditioner rebuild threshold = %g\n" % threshold
+    if footprint and not (preconditioner.startswith("multilevel") and levels and levels > 1):
+        text += "  set Preconditioner on footprint change = %s\n" % footprint
     if levels:
         text += "  set Multigrid levels = %d\n" % levels
     if krylov:
@@ -107,35 +112,36 @@ def solver(preconditioner, levels=None, krylov=None, rebuild=None, coupling=None
     return text + "end\n"
 
 
-def table1(gmpm, work, cells, rebuild, threshold, preconditioners):
+def table1(gmpm, work, cells, rebuild, threshold, footprint, preconditioners):
     base = open(os.path.join(TOP, "prm", "rebounding_grain_implicit.prm")).read()
     base = substitute(base, "Number of cells", "%d, %d" % (cells, cells))
     base = substitute(base, "End time", "0.5e-6")
     print("Table I: rebounding grain, %d x %d grid, t = 0.5 us, <= 10 Krylov vectors, "
-          "preconditioner rebuilt every %d steps%s" % (
+          "preconditioner rebuilt every %d steps%s, on footprint change: %s" % (
               cells, cells, rebuild,
-              " or after a step above %g GMRES per Newton iteration" % threshold if threshold else ""))
+              " or after a step above %g GMRES per Newton iteration" % threshold if threshold else "",
+              footprint))
     print(HEADER + "  max|dE|/E0")
-    runs = [("no preconditioner", "none", solver("none", krylov=10)),
+    runs = [("no preconditioner", "none", solver("none", krylov=10, footprint=footprint)),
             ("weighted Jacobi (1 level)", "weighted Jacobi",
-             solver("weighted Jacobi", krylov=10, rebuild=rebuild, threshold=threshold))]
+             solver("weighted Jacobi", krylov=10, rebuild=rebuild, threshold=threshold, footprint=footprint))]
     runs += [("multilevel V-cycle, %d levels" % l, "multilevel",
-              solver("multilevel", l, 10, rebuild, threshold=threshold))
+              solver("multilevel", l, 10, rebuild, threshold=threshold, footprint=footprint))
              for l in range(1, 7)]
     runs += [("multilevel post-smoothed, %d levels" % l, "multilevel post-smoothed",
-              solver("multilevel post-smoothed", l, 10, rebuild, threshold=threshold))
+              solver("multilevel post-smoothed", l, 10, rebuild, threshold=threshold, footprint=footprint))
              for l in range(2, 7)]
     runs += [("algebraic multigrid", "algebraic multigrid",
-             solver("algebraic multigrid", krylov=10, rebuild=rebuild, threshold=threshold))]
+             solver("algebraic multigrid", krylov=10, rebuild=rebuild, threshold=threshold, footprint=footprint))]
     runs += [("geometric multigrid, %d levels" % l, "geometric multigrid",
-              solver("geometric multigrid", l, 10, rebuild, threshold=threshold))
+              solver("geometric multigrid", l, 10, rebuild, threshold=threshold, footprint=footprint))
              for l in range(2, 7)]
     runs += [("geometric multigrid ILU(0)-smoothed, %d levels" % l,
               "geometric multigrid ILU-smoothed",
-              solver("geometric multigrid ILU-smoothed", l, 10, rebuild, threshold=threshold))
+              solver("geometric multigrid ILU-smoothed", l, 10, rebuild, threshold=threshold, footprint=footprint))
              for l in range(2, 7)]
     runs += [("incomplete LU, ILU(0)", "incomplete LU",
-              solver("incomplete LU", krylov=10, rebuild=rebuild, threshold=threshold))]
+              solver("incomplete LU", krylov=10, rebuild=rebuild, threshold=threshold, footprint=footprint))]
     for index, (label, preconditioner, extra) in enumerate(runs):
         if preconditioners and preconditioner not in preconditioners:
             continue
@@ -196,12 +202,14 @@ def main():
                         help="table1: Preconditioner rebuild interval")
     parser.add_argument("--threshold", type=float, default=0,
                         help="table1: Preconditioner rebuild threshold")
+    parser.add_argument("--footprint", default="rebuild", choices=["rebuild", "carry over"],
+                        help="table1: Preconditioner on footprint change")
     args = parser.parse_args()
     gmpm = build_gmpm()
     with tempfile.TemporaryDirectory() as work:
         if args.which == "table1":
             table1(gmpm, work, int(args.cells or 64), args.rebuild, args.threshold,
-                   args.preconditioners.split(",") if args.preconditioners else None)
+                   args.footprint, args.preconditioners.split(",") if args.preconditioners else None)
         elif args.which == "block":
             block(gmpm, work, [int(c) for c in (args.cells or "100,200,400").split(",")],
                   [float(k) for k in (args.factors or "10,25,50,100,400").split(",")],

@@ -32,9 +32,7 @@ namespace
   struct Run
   {
     gmpm::RunSummary summary;
-    bool             converged = false;
-    unsigned int     steps     = 0;
-    double           momentum = 0, kinetic = 0, strain = 0;
+    EndState         end;
   };
 
   Run
@@ -79,15 +77,10 @@ subsection Boundary
 end
 )" + output_section(name, "  set Output interval = 0\n")));
     Run r;
-    r.summary = run_to_end(name + ".prm");
-    const StatisticsTable statistics(name + "/statistics.csv");
-    r.converged = all_steps_converged(statistics, 1e-6) &&
-                  r.summary.halvings == 0 &&
-                  std::abs(r.summary.end_time - 0.05) < 1e-12;
-    r.steps    = statistics.size() - 1;
-    r.momentum = statistics.back("momentum_y");
-    r.kinetic  = statistics.back("particle_kinetic_energy");
-    r.strain   = statistics.back("strain_energy");
+    r.summary       = run_to_end(name + ".prm");
+    r.end           = end_state(name, "momentum_y", 1e-6);
+    r.end.converged = r.end.converged && r.summary.halvings == 0 &&
+                      std::abs(r.summary.end_time - 0.05) < 1e-12;
     return r;
   }
 
@@ -95,12 +88,7 @@ end
   bool
   agrees(const Run &a, const Run &reference)
   {
-    const auto close = [](const double x, const double y) {
-      return std::abs(x - y) < 1e-4 * std::abs(y);
-    };
-    return close(a.momentum, reference.momentum) &&
-           close(a.kinetic, reference.kinetic) &&
-           close(a.strain, reference.strain);
+    return end_state_difference(a.end, reference.end) < 1e-4;
   }
 } // namespace
 
@@ -121,9 +109,10 @@ main(int argc, char **argv)
         std::pair<std::string, Run>{"matrix-free", matrix_free},
         std::pair<std::string, Run>{"probed Jacobian", probed},
         std::pair<std::string, Run>{"probed, contraction 1e-4", strict}})
-    deallog << title << ": " << r.steps << " steps, converged without halving "
-            << check(r.converged) << "; Newton " << r.summary.newton_iterations
-            << ", GMRES " << r.summary.linear_iterations << ", evaluations "
+    deallog << title << ": " << r.end.steps
+            << " steps, converged without halving " << check(r.end.converged)
+            << "; Newton " << r.summary.newton_iterations << ", GMRES "
+            << r.summary.linear_iterations << ", evaluations "
             << r.summary.residual_evaluations << ", builds "
             << r.summary.preconditioner_builds << ", fallbacks "
             << r.summary.matrix_free_fallbacks << ", end state as the "

@@ -137,6 +137,22 @@ main(int argc, char **argv)
       with("set End time",
            "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
            "Krylov operator = probed Jacobian"));
+  run("carry over with the probed Jacobian",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
+           "Preconditioner = incomplete LU\n  set Krylov operator = probed "
+           "Jacobian\n  set Preconditioner on footprint change = carry over"));
+  run("carry over with contact by iterate",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
+           "Preconditioner = direct\n  set Preconditioner coupling = contact "
+           "by iterate\n  set Preconditioner on footprint change = carry "
+           "over"));
+  run("carry over with coarse particle levels",
+      with("set End time",
+           "  set End time = 0.1\nend\nsubsection Implicit solver\n  set "
+           "Preconditioner = multilevel\n  set Preconditioner on footprint "
+           "change = carry over"));
   run("uGIMP across periodic sides",
       with("set End time",
            "  set End time = 0.1\nend\nsubsection Boundary\n  set Left = "

@@ -3,6 +3,7 @@
 
 // Scenes shared by several tests.
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -473,6 +474,49 @@ all_steps_converged(const StatisticsTable &table, const double tol)
     if (!(table.at(r, "nonlinear_residual") < tol))
       return false;
   return true;
+}
+
+
+/** The end state of an implicit run as its statistics give it. */
+struct EndState
+{
+  /** Whether every step converged below the tolerance asked for. */
+  bool         converged = false;
+  unsigned int steps     = 0;
+  double       momentum = 0, kinetic = 0, strain = 0;
+};
+
+/**
+ * The end state in the statistics of the run in @p directory: the
+ * momentum component @p momentum_column, the kinetic and the strain
+ * energy; converged if all_steps_converged() to @p tol.
+ */
+inline EndState
+end_state(const std::string &directory,
+          const std::string &momentum_column,
+          const double       tol)
+{
+  const StatisticsTable statistics(directory + "/statistics.csv");
+  EndState              state;
+  state.converged = all_steps_converged(statistics, tol);
+  state.steps     = statistics.size() - 1;
+  state.momentum  = statistics.back(momentum_column);
+  state.kinetic   = statistics.back("particle_kinetic_energy");
+  state.strain    = statistics.back("strain_energy");
+  return state;
+}
+
+/** The largest relative difference of the end state @p a from that of
+ *  @p reference. */
+inline double
+end_state_difference(const EndState &a, const EndState &reference)
+{
+  const auto relative = [](const double x, const double y) {
+    return std::abs(x - y) / std::abs(y);
+  };
+  return std::max({relative(a.momentum, reference.momentum),
+                   relative(a.kinetic, reference.kinetic),
+                   relative(a.strain, reference.strain)});
 }
 
 #endif

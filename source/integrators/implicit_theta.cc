@@ -44,7 +44,9 @@ namespace gmpm
         if (!preconditioner.valid() ||
             std::abs(dt / preconditioner_dt - 1) > 0.1 ||
             steps_since_probing >= parameters.rebuild_interval ||
-            !residual->has_layout(preconditioner_layout))
+            (parameters.footprint_change ==
+               parameters::FootprintChange::rebuild &&
+             !residual->has_layout(preconditioner_layout)))
           {
             preconditioner.invalidate();
             preconditioner_dt     = dt;

@@ -251,8 +251,9 @@ namespace gmpm
                           "preconditioner: the weighted Jacobi diagonal "
                           "(115) or the multigrid's Jacobian, 9 dim "
                           "residual evaluations in 2D, 27 dim in 3D. In "
-                          "between, the last one is reused while the "
-                          "unknowns stay the same and dt within 10 %. 1 "
+                          "between, the last one is reused while dt stays "
+                          "within 10 % and the unknowns stay the same (see "
+                          "Preconditioner on footprint change). 1 "
                           "probes in every step; reuse saves residual "
                           "evaluations where contacts change slowly, but a "
                           "stale preconditioner slows GMRES at impacts.");
@@ -267,6 +268,23 @@ namespace gmpm
                           "preconditioner is kept while it works and "
                           "rebuilt when contacts or deformation have made "
                           "it stale.");
+        prm.declare_entry(
+          "Preconditioner on footprint change",
+          "rebuild",
+          Patterns::Selection("rebuild|carry over"),
+          "What the preconditioner becomes when a node enters or leaves a "
+          "grain's footprint, which changes the unknowns: rebuild, probed "
+          "anew in that step; or carry over, kept for the unknowns that "
+          "remain, with a new unknown scaled by its lumped mass, until the "
+          "rebuild interval, the rebuild threshold or a change of dt by "
+          "10 % rebuilds it. A moving grain changes its footprint every few "
+          "steps (every 5 on the rebounding grain of Table I), so carry "
+          "over saves most probings of an assembled preconditioner there, "
+          "for a few more GMRES iterations; with a rebuild threshold the "
+          "preconditioner is rebuilt once it has become stale. Not with "
+          "Krylov operator = probed Jacobian, Preconditioner coupling = "
+          "contact by iterate or the multilevel V-cycle's coarse levels, "
+          "whose operators belong to the unknowns of the build.");
         prm.declare_entry(
           "Preconditioner refresh threshold",
           "0",
@@ -399,6 +417,30 @@ namespace gmpm
         rebuild_interval  = prm.get_integer("Preconditioner rebuild interval");
         rebuild_threshold = prm.get_double("Preconditioner rebuild threshold");
         refresh_threshold = prm.get_integer("Preconditioner refresh threshold");
+        footprint_change =
+          prm.get("Preconditioner on footprint change") == "rebuild" ?
+            FootprintChange::rebuild :
+            FootprintChange::carry_over;
+        const std::string kept_for_build = "carry over cannot be used with ";
+        check(footprint_change == FootprintChange::rebuild ||
+                krylov_operator == KrylovOperator::matrix_free,
+              "Preconditioner on footprint change",
+              kept_for_build + "Krylov operator = probed Jacobian, which "
+                               "multiplies by the Jacobian of the build.");
+        check(footprint_change == FootprintChange::rebuild ||
+                preconditioner_coupling !=
+                  PreconditionerCoupling::contact_by_iterate,
+              "Preconditioner on footprint change",
+              kept_for_build + "Preconditioner coupling = contact by "
+                               "iterate, which composes the Jacobian of the "
+                               "build with the contact of the iterate.");
+        check(footprint_change == FootprintChange::rebuild ||
+                preconditioner != Preconditioner::multilevel ||
+                multigrid_levels == 1,
+              "Preconditioner on footprint change",
+              kept_for_build + "the coarse levels of Preconditioner = "
+                               "multilevel (Multigrid levels > 1), whose "
+                               "coarse particles belong to the build.");
         max_time_step_factor = prm.get_double("Maximum time step factor");
         check(max_time_step_factor > 0,
               "Maximum time step factor",

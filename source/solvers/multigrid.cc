@@ -85,17 +85,7 @@ namespace gmpm
 
     namespace
     {
-      /** A coarse unknown as one integer, ordered like its location. */
-      std::int64_t
-      key(const Location &l, const Lattice &lattice)
-      {
-        std::int64_t k = l.block;
-        for (unsigned int d = 0; d < 3; ++d)
-          k = k * (lattice.n_cells[d] + 1) + l.node[d];
-        return k * lattice.dim + l.component;
-      }
-
-
+      /** The location of location_key() @p k. */
       Location
       location(std::int64_t k, const Lattice &lattice)
       {
@@ -168,7 +158,7 @@ namespace gmpm
             weights.swap(next_weights);
           }
         for (unsigned int k = 0; k < nodes.size(); ++k)
-          weights[k].key = key(nodes[k], coarse_lattice);
+          weights[k].key = location_key(nodes[k], coarse_lattice);
         return weights;
       };
 

@@ -24,6 +24,7 @@
 #include <NOX_StatusTest_NormF.H>
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <iomanip>
@@ -55,6 +56,69 @@ namespace gmpm
       int last_linear_iterations = -1;
       /** Jacobians composed by iterate so far. */
       unsigned int compositions = 0;
+      /** The location_key() of each unknown the state was built for,
+       *  sorted, with its index then. */
+      std::vector<std::pair<std::int64_t, int>> built_keys;
+      /** Per unknown of the current system: its index at the build, or -1
+       *  for an unknown the footprints did not have then; empty if the
+       *  unknowns are those of the build. */
+      std::vector<int> built_index;
+      /** Weighted Jacobi: the probed diagonal carried over to the current
+       *  unknowns (the lumped mass where an unknown is new). */
+      std::vector<double> current_diagonal;
+      /** The location_key() of each unknown at the last match_unknowns(),
+       *  in the order of that system (empty after a build). */
+      std::vector<std::int64_t> matched_keys;
+
+      /** Record the unknowns of @p system as those of the build. */
+      void
+      record_unknowns(const NonlinearSystem &system)
+      {
+        const NonlinearSystem::Lattice lattice = system.lattice();
+        built_keys.resize(system.n_local_unknowns());
+        for (unsigned int i = 0; i < built_keys.size(); ++i)
+          built_keys[i] = {location_key(system.location(i), lattice), int(i)};
+        std::sort(built_keys.begin(), built_keys.end());
+        built_index.clear();
+        matched_keys.clear();
+        current_diagonal = diagonal;
+      }
+
+      /** Carry the state over to the unknowns of @p system. */
+      void
+      match_unknowns(const NonlinearSystem &system)
+      {
+        const NonlinearSystem::Lattice lattice = system.lattice();
+        const unsigned int             n       = system.n_local_unknowns();
+        std::vector<std::int64_t>      keys(n);
+        for (unsigned int i = 0; i < n; ++i)
+          keys[i] = location_key(system.location(i), lattice);
+        // The unknowns change every few steps of a moving grain: in
+        // between, the last match holds.
+        if (keys == matched_keys)
+          return;
+        matched_keys = std::move(keys);
+        built_index.assign(n, -1);
+        bool same = n == built_keys.size();
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const auto it =
+              std::lower_bound(built_keys.begin(),
+                               built_keys.end(),
+                               std::make_pair(matched_keys[i], -1));
+            if (it != built_keys.end() && it->first == matched_keys[i])
+              built_index[i] = it->second;
+            same = same && built_index[i] == int(i);
+          }
+        if (same)
+          built_index.clear();
+        current_diagonal.resize(diagonal.empty() ? 0 : n);
+        for (unsigned int i = 0; i < current_diagonal.size(); ++i)
+          current_diagonal[i] =
+            built_index.empty() ? diagonal[i] :
+            built_index[i] >= 0 ? diagonal[built_index[i]] :
+                                  system.fallback_diagonal(i);
+      }
 
       /** The Jacobian the multigrid hierarchy was last built on (null for
        *  weighted Jacobi and the multilevel V-cycle). */
@@ -477,6 +541,7 @@ namespace gmpm
           if (!state.valid)
             {
               build();
+              state.record_unknowns(residual.system);
               state.valid = true;
               ++state.builds;
             }
@@ -537,7 +602,7 @@ namespace gmpm
                      Epetra_MultiVector       &Y) const override
         {
           const std::vector<double>  V = to_std(X);
-          const std::vector<double> &D = state.diagonal;
+          const std::vector<double> &D = state.current_diagonal;
           const Kind kind = residual.system.preconditioned_residual();
           const auto M    = [&](const auto &z, auto &Mz) {
             difference(base_x, base_F, z, Mz, kind);
@@ -617,7 +682,21 @@ namespace gmpm
         ApplyInverse(const Epetra_MultiVector &X,
                      Epetra_MultiVector       &Y) const override
         {
-          return state.multigrid->ApplyInverse(X, Y);
+          if (state.built_index.empty())
+            return state.multigrid->ApplyInverse(X, Y);
+          // Carried over from the unknowns of the build: those that remain
+          // take its V-cycle, a new one its lumped mass.
+          Epetra_Vector x(state.multigrid->OperatorDomainMap());
+          Epetra_Vector y(state.multigrid->OperatorRangeMap());
+          for (int i = 0; i < X.MyLength(); ++i)
+            if (state.built_index[i] >= 0)
+              x[state.built_index[i]] = X[0][i];
+          const int ierr = state.multigrid->ApplyInverse(x, y);
+          for (int i = 0; i < X.MyLength(); ++i)
+            Y[0][i] = state.built_index[i] >= 0 ?
+                        y[state.built_index[i]] :
+                        X[0][i] / residual.system.fallback_diagonal(i);
+          return ierr;
         }
 
       private:
@@ -727,6 +806,9 @@ namespace gmpm
           report.converged = true;
           return report;
         }
+      if (state.data->valid && parameters.footprint_change ==
+                                 parameters::FootprintChange::carry_over)
+        state.data->match_unknowns(system);
       Epetra_Vector initial_guess(map);
       for (int i = 0; i < map.NumMyElements(); ++i)
         initial_guess[i] = x[i];

@@ -28,6 +28,17 @@ namespace gmpm
     }
 
 
+    std::int64_t
+    location_key(const NonlinearSystem::Location &l,
+                 const NonlinearSystem::Lattice  &lattice)
+    {
+      std::int64_t k = l.block;
+      for (unsigned int d = 0; d < 3; ++d)
+        k = k * (lattice.n_cells[d] + 1) + l.node[d];
+      return k * lattice.dim + l.component;
+    }
+
+
     double
     finite_difference_step(const std::vector<double> &x,
                            const std::vector<double> &r,

@@ -72,6 +72,19 @@ namespace gmpm
       probed_jacobian
     };
 
+    /** What the preconditioner becomes when the unknowns change (a node
+     *  enters or leaves a grain's footprint). */
+    enum class FootprintChange
+    {
+      /** Probed anew in that step. */
+      rebuild,
+      /**
+       * Kept for the unknowns that remain; a new unknown is scaled by its
+       * lumped mass.
+       */
+      carry_over
+    };
+
     /** How far along the Newton direction each iterate goes (NOX). */
     enum class LineSearch
     {
@@ -154,7 +167,8 @@ namespace gmpm
       unsigned int rebuild_interval;
       /** GMRES iterations per Newton iteration in a step above which the
        *  next step probes again; 0 = the interval alone. */
-      double rebuild_threshold;
+      double          rebuild_threshold;
+      FootprintChange footprint_change;
       /** With contact by iterate: GMRES iterations of the last solve up to
        *  which the composed Jacobian is kept for the next Newton iterate;
        *  0 = composed at every iterate. */

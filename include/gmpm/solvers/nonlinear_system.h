@@ -189,6 +189,15 @@ namespace gmpm
 
 
     /**
+     * Location @p l on @p lattice as one integer, ordered like (block,
+     * node, component): the identity of an unknown across systems.
+     */
+    std::int64_t
+    location_key(const NonlinearSystem::Location &l,
+                 const NonlinearSystem::Lattice  &lattice);
+
+
+    /**
      * Finite-difference step for J r ~ (F(x + eps r) - F(x)) / eps,
      * Eqs. (101)-(102): eps = b (sum_i |x_i| / N + v_char) / ||r||_2, so
      * that eps r has the size b times the mean velocity; v_char keeps the
