@@ -67,8 +67,9 @@ namespace gmpm
        *  unknowns (the lumped mass where an unknown is new). */
       std::vector<double> current_diagonal;
       /** The location_key() of each unknown at the last match_unknowns(),
-       *  in the order of that system (empty after a build). */
+       *  in the order of that system, if there was one since the build. */
       std::vector<std::int64_t> matched_keys;
+      bool                      matched = false;
 
       /** Record the unknowns of @p system as those of the build. */
       void
@@ -80,7 +81,7 @@ namespace gmpm
           built_keys[i] = {location_key(system.location(i), lattice), int(i)};
         std::sort(built_keys.begin(), built_keys.end());
         built_index.clear();
-        matched_keys.clear();
+        matched          = false;
         current_diagonal = diagonal;
       }
 
@@ -95,8 +96,9 @@ namespace gmpm
           keys[i] = location_key(system.location(i), lattice);
         // The unknowns change every few steps of a moving grain: in
         // between, the last match holds.
-        if (keys == matched_keys)
+        if (matched && keys == matched_keys)
           return;
+        matched      = true;
         matched_keys = std::move(keys);
         built_index.assign(n, -1);
         bool same = n == built_keys.size();
