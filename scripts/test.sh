@@ -16,6 +16,7 @@ cmake --build "$build" --target test_executables -- -j"$jobs"
 [ "${GMPM_DEBUG_TESTS:-1}" = 0 ] && exit 0
 # Tests that take under a minute in Debug and cover every module.
 debug_tests=(shape_functions_01 transfer_01 footprint_01 theta_residual_01
+  theta_residual_02
   multigrid_01 multigrid_02 periodic_01 output_errors_01 nonfinite_01
   bad_input_02
   stress_diagnostics_01 stress_diagnostics_02 explicit_ledger_01 free_flight_01

@@ -13,7 +13,7 @@
 // - the end state (the grain's momentum, kinetic and strain energy) of a
 //   run without halving agrees with that of a run to a tolerance of 1e-10
 //   (incomplete LU, rebuilt on every footprint change) to 1e-5 of its
-//   value (measured up to 6.5e-7; at the default tolerance 1e-6 the
+//   value (measured up to 7.1e-6; at the default tolerance 1e-6 the
 //   strain energy of the vibrating grain differs by 2 %), since only the
 //   preconditioner changes;
 // - carry over probes incomplete LU less often than rebuilding on every

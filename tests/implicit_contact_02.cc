@@ -3,37 +3,35 @@
 // prm/slow_compaction_granular.csv (every one resting on the floor, a side
 // wall or two disks) under a rigid piston at 0.1 m/s, theta = 1/2 at
 // 100 dt_exp, geometric multigrid rebuilt every 10 steps, 12 steps, with
-// the Newton tolerance tightened to 1e-10 so that the two runs can be
-// compared:
+// the Newton tolerance tightened to 1e-12 so that the two runs can be
+// compared (GMRES solves only for what the Newton tolerance needs):
 //
 // - both converge in every step without halving;
 // - with contact coupling, the preconditioner is the Jacobian of the
 //   branch of the Newton iterate at which it was probed; the contacts that
 //   close or open between iterates make it a poor one at the next iterate
-//   (measured 42.8 GMRES iterations per Newton iteration). By iterate, the
+//   (measured 41.6 GMRES iterations per Newton iteration). By iterate, the
 //   contact and wall corrections' part is recomposed at every iterate:
 //   fewer than half the GMRES iterations per Newton iteration (measured
-//   16.5) and fewer than half the residual evaluations (measured 1030
-//   against 2475; the probing is per grain, 18 evaluations instead of 36
+//   15.3) and fewer than half the residual evaluations (measured 1104
+//   against 2582; the probing is per grain, 18 evaluations instead of 36
 //   to 72, and the composition costs one transfer per Newton iteration);
 // - the two runs solve the same equations: the final strain energy agrees
-//   to 2e-6 (measured 3.9e-7) and the total energy to 1e-7 (measured
-//   1.5e-8);
+//   to 2e-7 (measured 2.4e-8) and the total energy to 1e-8;
 // - with 'Preconditioner = direct' (the sparse LU of the composed
-//   Jacobian), GMRES needs 1.56 iterations per Newton iteration (bound 2)
-//   and 203 residual evaluations, and the run ends in the same state
-//   (strain energy to 2e-6, measured 3.1e-7).
+//   Jacobian), GMRES needs 1.49 iterations per Newton iteration (bound 2)
+//   and 228 residual evaluations, and the run ends in the same state
+//   (strain energy to 2e-7, measured 4.1e-8).
 // - with 'Preconditioner refresh threshold = 5' as well, the composed
 //   Jacobian and its LU are kept from one Newton iterate to the next while
 //   GMRES needs at most 5 iterations: fewer compositions than half the
 //   Newton iterations (every iterate composes without the threshold), the
 //   same convergence without halving and the same final state (strain
-//   energy to 2e-6 of contact's).
+//   energy to 2e-7 of contact's).
 //
-// On two ranks the counts differ slightly from one rank's (50 and 52
-// Newton iterations instead of 53: at a tolerance of 1e-10 the round-off
-// of the distributed sums decides some contact switches), and the same
-// checks hold.
+// On two ranks the counts differ slightly from one rank's (at a tolerance
+// of 1e-12 the round-off of the distributed sums decides some contact
+// switches), and the same checks hold.
 
 #include "run_scene.h"
 #include "scenes.h"
@@ -86,7 +84,7 @@ subsection Time integration
   set Maximum number of steps = 12
 end
 subsection Implicit solver
-  set Tolerance                       = 1e-10
+  set Tolerance                       = 1e-12
   set Characteristic velocity         = 0.1
   set Maximum time step factor        = 100
   set Maximum linear iterations       = 100
@@ -193,23 +191,24 @@ main(int argc, char **argv)
     std::abs(iterate.total_energy - contact.total_energy) /
     contact.total_energy;
   deallog << "final strain energy " << std::setprecision(6)
-          << contact.strain_energy << " J/m, relative difference < 2e-6: "
-          << check(strain_difference < 2e-6) << " (" << std::setprecision(2)
+          << contact.strain_energy << " J/m, relative difference < 2e-7: "
+          << check(strain_difference < 2e-7) << " (" << std::setprecision(2)
           << strain_difference << ")" << std::endl;
   deallog << "final total energy " << std::setprecision(6)
-          << contact.total_energy << " J/m, relative difference < 1e-7: "
-          << check(total_difference < 1e-7) << " (" << std::setprecision(2)
-          << total_difference << ")" << std::endl;
+          << contact.total_energy << " J/m, relative difference < 1e-8: "
+          << check(total_difference < 1e-8) << " (" << std::scientific
+          << std::setprecision(1) << total_difference << std::defaultfloat
+          << ")" << std::endl;
   const double direct_difference =
     std::abs(direct.strain_energy - contact.strain_energy) /
     contact.strain_energy;
   deallog << "direct: converged in 12 steps without halving, GMRES per Newton "
              "iteration "
           << std::setprecision(3) << per_newton(direct.summary)
-          << " < 2, strain energy as contact's to 2e-6: "
+          << " < 2, strain energy as contact's to 2e-7: "
           << check(direct.converged && direct.summary.n_steps == 12 &&
                    direct.summary.halvings == 0 &&
-                   per_newton(direct.summary) < 2 && direct_difference < 2e-6)
+                   per_newton(direct.summary) < 2 && direct_difference < 2e-7)
           << " (" << std::setprecision(2) << direct_difference << ")"
           << std::endl;
   const double kept_difference =
@@ -217,11 +216,11 @@ main(int argc, char **argv)
     contact.strain_energy;
   deallog << "direct, refresh threshold 5: converged in 12 steps without "
              "halving, compositions < Newton iterations / 2, strain energy as "
-             "contact's to 2e-6: "
+             "contact's to 2e-7: "
           << check(kept.converged && kept.summary.n_steps == 12 &&
                    kept.summary.halvings == 0 &&
                    2 * kept.compositions < kept.summary.newton_iterations &&
-                   kept_difference < 2e-6)
+                   kept_difference < 2e-7)
           << " (" << kept.compositions << " of "
           << kept.summary.newton_iterations << ", " << std::setprecision(2)
           << kept_difference << ")" << std::endl;

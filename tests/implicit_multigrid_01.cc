@@ -12,8 +12,8 @@
 //   and of the initial |momentum|, since each step converges to ||F|| /
 //   F_scale < 1e-6 (measured 1.5e-4 to 4.2e-4 against 6.2e-4);
 // - no multilevel preconditioner needs more Krylov iterations per Newton
-//   iteration than weighted Jacobi (measured 3.01 algebraic, 2.63
-//   geometric, 2.83 multilevel, 3.01 weighted Jacobi); the totals of the
+//   iteration than weighted Jacobi (measured 2.56 geometric and 2.75
+//   multilevel, from the printed totals); the totals of the
 //   geometric multigrid and the multilevel V-cycle are printed, since
 //   their V-cycles do not depend on the partition (the same on 1 and 2
 //   ranks).

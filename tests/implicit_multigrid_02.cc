@@ -5,7 +5,7 @@
 // - 3D: an elastic block (E = 10 MPa) on a sticking floor under gravity,
 //   12 x 12 x 11 cells, 6 steps of 25 dt_exp (trilinear prolongation,
 //   27 x 3 probing colours; measured 3.0 GMRES iterations per Newton
-//   iteration, multilevel 5.0, against 9.9), with Jacobi weight 0.55: in
+//   iteration, multilevel 3.7, against 6.6), with Jacobi weight 0.55: in
 //   3D at this step lambda_max(D^-1 J~) is about 3.1, so the paper's 0.67
 //   diverges (weighted Jacobi then took 123 Newton iterations and 5
 //   halvings for the 6 steps, 11 and none with 0.55);
@@ -13,8 +13,8 @@
 //   side, frictional contact and a frictional floor, 20 steps of
 //   10 dt_exp (the coarse lattice wraps around too; contact between the
 //   grains is not in the preconditioned operator (114), so GMRES needs
-//   more iterations than for one grain: measured 8.0 against 10, the cap,
-//   for weighted Jacobi).
+//   more iterations than for one grain: measured 6.4 against 9.4 for
+//   weighted Jacobi).
 //
 // Every step converges with no halving of dt, and both multilevel
 // preconditioners need fewer GMRES iterations per Newton iteration than

@@ -10,7 +10,7 @@
 //   cap of 10 and dt is halved (measured 7 times);
 // - two blocks meeting across a periodic side with friction, 20 steps of
 //   10 dt_exp: the coupled operator needs fewer GMRES iterations per
-//   Newton iteration than the per-grain one (measured 4.3 against 7.7).
+//   Newton iteration than the per-grain one (measured 3.7 against 6.4).
 //
 // The counts are printed, so that the run on two ranks is compared with
 // the one on one rank.

@@ -13,7 +13,7 @@
 //   probed Jacobian 3.6e-5): the probed operator converges to the same
 //   solution as the matrix-free one, to the Newton tolerance;
 // - the probed Jacobian needs fewer residual evaluations: below 0.75 of
-//   the matrix-free run's (measured 0.69, 18 of every build's evaluations
+//   the matrix-free run's (measured 0.73, 18 of every build's evaluations
 //   are the probing), at more Newton iterations (the matrix is as old as
 //   the preconditioner, so Newton converges linearly);
 // - with Probed Jacobian contraction = 1e-4, below what a matrix older

@@ -104,4 +104,48 @@ struct StepScene
   gmpm::StepContext<dim>                                 context;
 };
 
+/**
+ * The scene of the theta-residual tests: two elastic disks (R = 0.2 m,
+ * soft) that approach each other at 1 m/s each across one cell of a
+ * 16 x 16 grid, under gravity, with friction 0.3.
+ */
+inline std::string
+two_disks_prm()
+{
+  return R"(subsection Geometry
+  set Upper corner = 1, 1
+  set Number of cells = 16, 16
+end
+subsection Materials
+  subsection Material 1
+    set Name = soft
+    set Density = 1000
+    set Bulk modulus = 1e6
+    set Shear modulus = 5e5
+  end
+end
+subsection Grains
+  set Number of grains = 2
+  subsection Grain 1
+    set Center = 0.29, 0.5
+    set Radius = 0.2
+    set Material = soft
+    set Velocity = 1, 0
+  end
+  subsection Grain 2
+    set Center = 0.71, 0.5
+    set Radius = 0.2
+    set Material = soft
+    set Velocity = -1, 0
+  end
+end
+subsection Time integration
+  set Gravity = 0, -10
+end
+subsection Contact
+  set Friction coefficient = 0.3
+end
+)";
+}
+
 #endif

@@ -117,41 +117,7 @@ main(int argc, char **argv)
 {
   MPILogInit    log(argc, argv);
   constexpr int dim = 2;
-  write_file("theta_residual_01.prm", R"(
-subsection Geometry
-  set Upper corner = 1, 1
-  set Number of cells = 16, 16
-end
-subsection Materials
-  subsection Material 1
-    set Name = soft
-    set Density = 1000
-    set Bulk modulus = 1e6
-    set Shear modulus = 5e5
-  end
-end
-subsection Grains
-  set Number of grains = 2
-  subsection Grain 1
-    set Center = 0.29, 0.5
-    set Radius = 0.2
-    set Material = soft
-    set Velocity = 1, 0
-  end
-  subsection Grain 2
-    set Center = 0.71, 0.5
-    set Radius = 0.2
-    set Material = soft
-    set Velocity = -1, 0
-  end
-end
-subsection Time integration
-  set Gravity = 0, -10
-end
-subsection Contact
-  set Friction coefficient = 0.3
-end
-)");
+  write_file("theta_residual_01.prm", two_disks_prm());
   StepScene<dim> scene("theta_residual_01.prm",
                        StepScene<dim>::ContactFields::normals);
   const auto    &prm    = scene.prm;

@@ -142,10 +142,9 @@ namespace gmpm
 
 
   template <int dim>
-  void
-  ThetaResidual<dim>::residual(const double *x, double *F, const Residual kind)
+  double
+  ThetaResidual<dim>::trial_internal_force(const double *x)
   {
-    using Evaluation = typename GrainContact<dim>::Evaluation;
     set_trial_velocity(x);
     const double volume_ratio =
       context.transfer
@@ -154,6 +153,18 @@ namespace gmpm
                         ParticleGridTransfer<dim>::PointUpdate::trial,
                         grains)
         .min_volume_ratio;
+    force_velocity.assign(x, x + unknowns.size());
+    force_count = context.transfer.assembled_force_count();
+    return volume_ratio;
+  }
+
+
+  template <int dim>
+  void
+  ThetaResidual<dim>::residual(const double *x, double *F, const Residual kind)
+  {
+    using Evaluation          = typename GrainContact<dim>::Evaluation;
+    const double volume_ratio = trial_internal_force(x);
     if (kind == Residual::newton)
       newton_volume_ratio = volume_ratio;
     if (kind == Residual::uncorrected)
@@ -383,9 +394,7 @@ namespace gmpm
     using Vector     = typename GrainField<dim>::Vector;
     if (unknown_index.size() != grains.size())
       number_unknowns();
-    set_trial_velocity(x.data());
-    context.transfer.internal_force(
-      dt, theta, ParticleGridTransfer<dim>::PointUpdate::trial, grains);
+    trial_internal_force(x.data());
     uncorrected_trial_momentum(context, theta * dt, grains);
     std::vector<Vector> uncorrected(grains.size()), corrected(grains.size());
     for (unsigned int g = 0; g < grains.size(); ++g)
@@ -568,9 +577,24 @@ namespace gmpm
   StepReport
   ThetaResidual<dim>::commit(const std::vector<double> &x)
   {
+    using Transfer = ParticleGridTransfer<dim>;
+    // The grid force of the last evaluation is that of x if no other has
+    // been assembled since (NOX evaluates the residual at the solution
+    // last): then only the points are visited.
+    const bool same_force =
+      force_count == context.transfer.assembled_force_count() &&
+      force_velocity == x;
+    const bool keep =
+      Utilities::MPI::min(same_force ? 1u : 0u,
+                          context.grid.triangulation().get_communicator()) == 1;
     set_trial_velocity(x.data());
-    const auto work = context.transfer.internal_force(
-      dt, theta, ParticleGridTransfer<dim>::PointUpdate::commit, grains);
+    const auto work =
+      context.transfer.internal_force(dt,
+                                      theta,
+                                      Transfer::PointUpdate::commit,
+                                      grains,
+                                      keep ? Transfer::GridForce::keep :
+                                             Transfer::GridForce::assemble);
     StepReport report =
       corrected_trial_momentum(context,
                                theta * dt,

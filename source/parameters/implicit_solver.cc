@@ -77,7 +77,12 @@ namespace gmpm
         prm.declare_entry("Forcing term",
                           "1e-3",
                           Patterns::Double(),
-                          "gamma in Eq. (103) (-), 0 < gamma < 1.");
+                          "gamma in Eq. (103) (-), 0 < gamma < 1. GMRES "
+                          "stops at ||J dv + F|| <= eta ||F|| with eta = "
+                          "max(gamma, tol F_scale / (2 ||F||)): the last "
+                          "Newton iteration solves only for what takes ||F|| "
+                          "below the Newton tolerance (Kelley's safeguard "
+                          "against oversolving).");
         prm.declare_entry("Perturbation",
                           "1e-3",
                           Patterns::Double(),

@@ -7,6 +7,7 @@
 #include <Epetra_Vector.h>
 #include <NOX_Epetra_Vector.H>
 #include <Teuchos_ParameterList.hpp>
+#include <algorithm>
 
 namespace gmpm
 {
@@ -17,11 +18,13 @@ namespace gmpm
       const Teuchos::RCP<Epetra_Operator>                  &jacobian,
       const Teuchos::RCP<NOX::Epetra::Interface::Preconditioner>
                                           &preconditioner_interface,
-      const Teuchos::RCP<Epetra_Operator> &preconditioner)
+      const Teuchos::RCP<Epetra_Operator> &preconditioner,
+      const double                         newton_tolerance)
       : jacobian_interface(jacobian_interface)
       , jacobian(jacobian)
       , preconditioner_interface(preconditioner_interface)
       , preconditioner(preconditioner)
+      , newton_tolerance(newton_tolerance)
     {}
 
 
@@ -86,17 +89,28 @@ namespace gmpm
       belos->set("Num Blocks", max_iterations);
       belos->set("Maximum Iterations", max_iterations);
       belos->set("Maximum Restarts", 0);
-      belos->set("Convergence Tolerance", params.get("Tolerance", 1e-2));
+      // eta = max(gamma, tau / (2 ||F||)), Eq. (103) with Kelley's
+      // safeguard; the right-hand side is -F.
+      double eta    = params.get("Tolerance", 1e-2);
+      double F_norm = 0;
+      input.getEpetraVector().Norm2(&F_norm);
+      if (F_norm > 0)
+        eta = std::max(eta, 0.5 * newton_tolerance / F_norm);
+      belos->set("Convergence Tolerance", eta);
       belos->set("Implicit Residual Scaling", "Norm of Initial Residual");
       belos->set("Verbosity", int(Belos::Errors));
 
       Epetra_Vector &x = result.getEpetraVector();
       x.PutScalar(0.);
+      const auto rhs = Teuchos::rcpFromRef(
+        static_cast<const Epetra_MultiVector &>(input.getEpetraVector()));
       auto problem = Teuchos::rcp(
         new Problem(jacobian,
                     Teuchos::rcpFromRef(static_cast<Epetra_MultiVector &>(x)),
-                    Teuchos::rcpFromRef(static_cast<const Epetra_MultiVector &>(
-                      input.getEpetraVector()))));
+                    rhs));
+      // From x = 0 the initial residual is the right-hand side: no product
+      // with the Jacobian.
+      problem->setInitResVec(rhs);
       // Without a right preconditioner Belos runs plain GMRES, whose
       // iterates flexible GMRES with the identity would repeat.
       if (!preconditioner.is_null())

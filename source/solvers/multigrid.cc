@@ -18,6 +18,7 @@
 #include <Ifpack_Chebyshev.h>
 #include <Teuchos_ParameterList.hpp>
 #include <algorithm>
+#include <array>
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
 #include <cmath>
@@ -121,57 +122,59 @@ namespace gmpm
         }
 
       // The coarse nodes a fine node interpolates from, Q1: per direction
-      // node i/2 with weight 1 if i is even, else (i -+ 1)/2 with 1/2 each.
+      // node i/2 with weight 1 if i is even, else (i -+ 1)/2 with 1/2 each;
+      // at most 2^dim of them, direction 0 varying slowest.
       struct Weight
       {
         std::int64_t key;
         double       weight;
       };
+      struct Interpolation
+      {
+        std::array<Weight, 8> weights;
+        unsigned int          n = 0;
+      };
       const auto interpolation = [&](const Location &f) {
-        std::vector<Weight>   weights{{0, 1.}};
-        std::vector<Location> nodes{f};
+        std::array<Location, 8> nodes{{f}};
+        std::array<double, 8>   weights{{1.}};
+        unsigned int            n = 1;
         for (unsigned int d = 0; d < lattice.dim; ++d)
           {
-            std::vector<Location> next_nodes;
-            std::vector<Weight>   next_weights;
-            for (unsigned int k = 0; k < nodes.size(); ++k)
-              {
-                const unsigned int i   = f.node[d];
-                const unsigned int n   = coarse_lattice.n_cells[d];
-                const auto         add = [&](unsigned int j, const double w) {
-                  if (lattice.periodic[d])
-                    j %= n;
-                  Location c = nodes[k];
-                  c.node[d]  = j;
-                  next_nodes.push_back(c);
-                  next_weights.push_back({0, weights[k].weight * w});
-                };
-                if (i % 2 == 0)
-                  add(i / 2, 1.);
-                else
-                  {
-                    add((i - 1) / 2, 0.5);
-                    add((i + 1) / 2, 0.5);
-                  }
-              }
-            nodes.swap(next_nodes);
-            weights.swap(next_weights);
+            const unsigned int i    = f.node[d];
+            const unsigned int m    = coarse_lattice.n_cells[d];
+            const unsigned int j[2] = {i / 2, (i + 1) / 2};
+            const unsigned int n_j  = i % 2 == 0 ? 1 : 2;
+            const double       w    = i % 2 == 0 ? 1. : 0.5;
+            for (unsigned int k = n; k-- > 0;)
+              for (unsigned int s = n_j; s-- > 0;)
+                {
+                  Location c           = nodes[k];
+                  c.node[d]            = lattice.periodic[d] ? j[s] % m : j[s];
+                  nodes[k * n_j + s]   = c;
+                  weights[k * n_j + s] = weights[k] * w;
+                }
+            n *= n_j;
           }
-        for (unsigned int k = 0; k < nodes.size(); ++k)
-          weights[k].key = location_key(nodes[k], coarse_lattice);
-        return weights;
+        Interpolation result;
+        result.n = n;
+        for (unsigned int k = 0; k < n; ++k)
+          result.weights[k] = {location_key(nodes[k], coarse_lattice),
+                               weights[k]};
+        return result;
       };
 
       // The coarse unknowns this rank refers to; 1 marks the coincident
       // fine unknown (which decides the owner), 0 any other reference.
-      std::vector<std::vector<Weight>>          rows(fine.size());
+      std::vector<Interpolation>                rows(fine.size());
       std::vector<std::pair<std::int64_t, int>> referenced;
+      referenced.reserve(fine.size() << lattice.dim);
       for (unsigned int i = 0; i < fine.size(); ++i)
         if (fixed.empty() || !fixed[i])
           {
             rows[i] = interpolation(fine[i]);
-            for (const Weight &w : rows[i])
-              referenced.emplace_back(w.key, w.weight == 1 ? 1 : 0);
+            for (unsigned int k = 0; k < rows[i].n; ++k)
+              referenced.emplace_back(rows[i].weights[k].key,
+                                      rows[i].weights[k].weight == 1 ? 1 : 0);
           }
       std::sort(referenced.begin(), referenced.end(), [](auto &a, auto &b) {
         return a.first < b.first || (a.first == b.first && a.second > b.second);
@@ -245,10 +248,10 @@ namespace gmpm
         {
           columns.clear();
           values.clear();
-          for (const Weight &w : rows[i])
+          for (unsigned int k = 0; k < rows[i].n; ++k)
             {
-              columns.push_back(index_of(w.key));
-              values.push_back(w.weight);
+              columns.push_back(index_of(rows[i].weights[k].key));
+              values.push_back(rows[i].weights[k].weight);
             }
           const int ierr = result.matrix->InsertGlobalValues(row_map.GID(i),
                                                              columns.size(),
@@ -363,6 +366,20 @@ namespace gmpm
                       smoother;
                   }
               }
+          for (unsigned int l = 0; l + 1 < levels.size(); ++l)
+            {
+              Level      &level = levels[l];
+              const auto &map   = operator_of(l).RowMap();
+              level.r           = std::make_shared<Epetra_Vector>(map);
+              level.z           = std::make_shared<Epetra_Vector>(map);
+              level.b_coarse =
+                std::make_shared<Epetra_Vector>(level.P->DomainMap());
+              level.x_coarse =
+                std::make_shared<Epetra_Vector>(level.P->DomainMap());
+            }
+          y_fixed    = std::make_unique<Epetra_Vector>(fine.RowMap());
+          defect     = std::make_unique<Epetra_Vector>(fine.RowMap());
+          correction = std::make_unique<Epetra_Vector>(fine.RowMap());
           const Epetra_CrsMatrix &coarsest = operator_of(levels.size() - 1);
           coarse_x       = std::make_unique<Epetra_Vector>(coarsest.RowMap());
           coarse_b       = std::make_unique<Epetra_Vector>(coarsest.RowMap());
@@ -385,19 +402,18 @@ namespace gmpm
         ApplyInverse(const Epetra_MultiVector &X,
                      Epetra_MultiVector       &Y) const override
         {
-          Epetra_Vector y_fixed(fine.RowMap()), r(fine.RowMap()),
-            z(fine.RowMap());
+          Epetra_Vector &r = *defect, &z = *correction;
           for (int v = 0; v < X.NumVectors(); ++v)
             {
               const Epetra_Vector &b = *X(v);
-              y_fixed.PutScalar(0.);
+              y_fixed->PutScalar(0.);
               for (int i = 0; i < b.MyLength(); ++i)
                 if (fixed[i])
-                  y_fixed[i] = b[i] / fixed_diagonal[i];
-              fixed_columns->Multiply(false, y_fixed, r);
+                  (*y_fixed)[i] = b[i] / fixed_diagonal[i];
+              fixed_columns->Multiply(false, *y_fixed, r);
               r.Update(1., b, -1.);
               cycle(0, r, z);
-              Y(v)->Update(1., y_fixed, 1., z, 0.);
+              Y(v)->Update(1., *y_fixed, 1., z, 0.);
             }
           return 0;
         }
@@ -458,6 +474,9 @@ namespace gmpm
           std::shared_ptr<Ifpack_Chebyshev> pre_smoother, post_smoother;
           /** With the incomplete LU smoother, in place of the two. */
           std::shared_ptr<Epetra_Operator> incomplete_lu;
+          /** Scratch of cycle(): a defect and a correction on this level,
+           *  the defect and correction on the next coarser one. */
+          std::shared_ptr<Epetra_Vector> r, z, b_coarse, x_coarse;
         };
 
         const Epetra_CrsMatrix &
@@ -569,23 +588,20 @@ namespace gmpm
             level.incomplete_lu->ApplyInverse(b, x);
           else
             level.pre_smoother->ApplyInverse(b, x);
-          Epetra_Vector r(A.RowMap());
+          Epetra_Vector &r = *level.r;
           A.Multiply(false, x, r);
           r.Update(1., b, -1.);
-          Epetra_Vector b_coarse(level.P->DomainMap());
-          Epetra_Vector x_coarse(level.P->DomainMap());
-          level.P->Multiply(true, r, b_coarse);
-          cycle(l + 1, b_coarse, x_coarse);
-          level.P->Multiply(false, x_coarse, r);
+          level.P->Multiply(true, r, *level.b_coarse);
+          cycle(l + 1, *level.b_coarse, *level.x_coarse);
+          level.P->Multiply(false, *level.x_coarse, r);
           x.Update(1., r, 1.);
           if (level.incomplete_lu)
             {
               // The post-smoothing x += ILU^-1 (b - A x).
               A.Multiply(false, x, r);
               r.Update(1., b, -1.);
-              Epetra_Vector z(A.RowMap());
-              level.incomplete_lu->ApplyInverse(r, z);
-              x.Update(1., z, 1.);
+              level.incomplete_lu->ApplyInverse(r, *level.z);
+              x.Update(1., *level.z, 1.);
             }
           else
             level.post_smoother->ApplyInverse(b, x);
@@ -597,9 +613,12 @@ namespace gmpm
         std::vector<bool>   fixed;
         std::vector<double> fixed_diagonal;
         /** The entries of the fine operator in the fixed unknowns' columns. */
-        std::unique_ptr<Epetra_CrsMatrix>     fixed_columns;
-        std::vector<Level>                    levels;
-        std::unique_ptr<Epetra_Vector>        coarse_x, coarse_b;
+        std::unique_ptr<Epetra_CrsMatrix> fixed_columns;
+        std::vector<Level>                levels;
+        std::unique_ptr<Epetra_Vector>    coarse_x, coarse_b;
+        /** Scratch of ApplyInverse(): the velocities of the fixed unknowns,
+         *  the defect and the correction of the V-cycle. */
+        std::unique_ptr<Epetra_Vector>        y_fixed, defect, correction;
         std::unique_ptr<Epetra_LinearProblem> coarse_problem;
         std::unique_ptr<Amesos_BaseSolver>    coarse_solver;
       };

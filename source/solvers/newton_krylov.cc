@@ -860,8 +860,12 @@ namespace gmpm
       else if (parameters.preconditioner != parameters::Preconditioner::none)
         preconditioner = Teuchos::rcp(new MultigridPreconditioner(
           map, *residual, parameters, communicator, *state.data));
-      auto linear_system = Teuchos::rcp(
-        new FlexibleGmres(jacobian, jacobian, preconditioner, preconditioner));
+      auto linear_system =
+        Teuchos::rcp(new FlexibleGmres(jacobian,
+                                       jacobian,
+                                       preconditioner,
+                                       preconditioner,
+                                       parameters.tolerance * F_scale));
       auto group = Teuchos::rcp(
         new NOX::Epetra::Group(printing, residual, clone, linear_system));
       group->disableLinearResidualComputation(true);

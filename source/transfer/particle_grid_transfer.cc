@@ -441,10 +441,12 @@ namespace gmpm
   ParticleGridTransfer<dim>::internal_force(const double      dt,
                                             const double      theta,
                                             const PointUpdate update,
-                                            Grains           &grains)
+                                            Grains           &grains,
+                                            const GridForce   grid_force)
   {
-    const bool commit = update == PointUpdate::commit;
-    using PP          = PointProperties<dim>;
+    const bool commit   = update == PointUpdate::commit;
+    const bool assemble = grid_force == GridForce::assemble;
+    using PP            = PointProperties<dim>;
     std::vector<const double *>             velocity(grains.size());
     std::vector<const double *>             mass(grains.size());
     std::vector<double *>                   force(grains.size());
@@ -454,21 +456,22 @@ namespace gmpm
     unsigned int                            max_state = 0;
     for (unsigned int g = 0; g < grains.size(); ++g)
       {
-        material[g]        = materials[grain_material[g]].get();
-        n_state[g]         = material[g]->n_state_variables();
-        max_state          = std::max(max_state, n_state[g]);
-        velocity[g]        = grains[g]->new_velocity().begin();
-        mass[g]            = grains[g]->mass().begin();
+        material[g]  = materials[grain_material[g]].get();
+        n_state[g]   = material[g]->n_state_variables();
+        max_state    = std::max(max_state, n_state[g]);
+        velocity[g]  = grains[g]->new_velocity().begin();
+        mass[g]      = grains[g]->mass().begin();
+        force[g]     = grains[g]->force().begin();
+        stress[g][0] = nullptr;
+        if (!assemble)
+          continue;
         grains[g]->force() = 0;
-        force[g]           = grains[g]->force().begin();
         if (grains[g]->has_stress())
           for (unsigned int d = 0; d < dim; ++d)
             {
               grains[g]->stress_row(d) = 0;
               stress[g][d]             = grains[g]->stress_row(d).begin();
             }
-        else
-          stress[g][0] = nullptr;
       }
 
     InternalWork work;
@@ -538,6 +541,8 @@ namespace gmpm
               work.plastic_dissipation += V * update.plastic_work;
             }
 
+          if (!assemble)
+            continue;
           // First term of Eqs. (41), (47): -sum_p grad_pi . sigma_p V_p.
           double *f = force[c.grain];
           for (unsigned int k = 0; k < c.n_point_nodes; ++k)
@@ -557,6 +562,9 @@ namespace gmpm
 
     if (commit)
       collective_check(failure, grid.triangulation().get_communicator());
+    if (!assemble)
+      return work;
+    ++n_assembled_forces;
     for (auto &grain : grains)
       {
         grain->assemble(grain->force());
@@ -565,6 +573,14 @@ namespace gmpm
             grain->assemble(grain->stress_row(d));
       }
     return work;
+  }
+
+
+  template <int dim>
+  unsigned long
+  ParticleGridTransfer<dim>::assembled_force_count() const
+  {
+    return n_assembled_forces;
   }
 
 

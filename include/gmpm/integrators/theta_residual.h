@@ -161,7 +161,10 @@ namespace gmpm
      * wall ledgers (the work over the whole step: the corrections act on the
      * momentum at n + theta, so their work is divided by theta, Eq. (74)) and
      * this rank's strain part of the theta term of Eq. (85) in
-     * theta_dissipation, before the factor theta - 1/2.
+     * theta_dissipation, before the factor theta - 1/2. If the last
+     * evaluation of the internal force was at @p x on every rank (NOX
+     * evaluates the residual at its solution last), its grid force is
+     * reused and only the points are visited. Collective.
      */
     StepReport
     commit(const std::vector<double> &x);
@@ -177,6 +180,14 @@ namespace gmpm
      *  grain's new_velocity(), ghosts and periodic images included. */
     void
     set_trial_velocity(const double *x);
+
+    /**
+     * set_trial_velocity(@p x), then the grid force of the trial stresses
+     * (38)-(41) into every grain's force(), remembered with @p x for
+     * commit(); returns this rank's smallest V^1 / V^0.
+     */
+    double
+    trial_internal_force(const double *x);
 
     const StepContext<dim> &context;
     Grains                 &grains;
@@ -232,6 +243,12 @@ namespace gmpm
     ContactDecisions decisions;
     /** This rank's smallest V^1 / V^0 at the last newton evaluation. */
     double newton_volume_ratio = std::numeric_limits<double>::infinity();
+    /**
+     * The unknowns of the last trial_internal_force() and the transfer's
+     * assembled_force_count() after it.
+     */
+    std::vector<double> force_velocity;
+    unsigned long       force_count = std::numeric_limits<unsigned long>::max();
   };
 } // namespace gmpm
 

@@ -14,8 +14,14 @@ namespace gmpm
     /**
      * The linear solve J dv = -F of each Newton iteration (Eq. (103)):
      * flexible GMRES (Belos), right-preconditioned, without restart, to
-     * ||r|| <= tolerance ||r0|| (the "Tolerance" the Newton direction sets,
-     * Eisenstat-Walker or constant).
+     * ||r|| <= eta ||r0|| with eta = max(gamma, tau / (2 ||F||)): gamma
+     * the "Tolerance" the Newton direction sets (Eisenstat-Walker or
+     * constant), tau the ||F|| at which Newton stops. The second term
+     * keeps the last Newton iteration from solving for more than it
+     * needs: a linear residual of tau / 2 already takes ||F|| below tau
+     * where the linear model holds (the safeguard against oversolving of
+     * Kelley, Iterative Methods for Linear and Nonlinear Equations, SIAM
+     * 1995, Sec. 6.3).
      *
      * Flexible GMRES keeps the preconditioned Krylov vectors z_i = M^-1 v_i,
      * so the update is sum y_i z_i: no further preconditioner application,
@@ -37,14 +43,16 @@ namespace gmpm
     public:
       /**
        * @p preconditioner_interface and @p preconditioner may be null
-       * (no preconditioner).
+       * (no preconditioner). @p newton_tolerance is tau, the ||F|| at which
+       * Newton stops (0: eta = gamma).
        */
       FlexibleGmres(const Teuchos::RCP<NOX::Epetra::Interface::Jacobian>
                                                         &jacobian_interface,
                     const Teuchos::RCP<Epetra_Operator> &jacobian,
                     const Teuchos::RCP<NOX::Epetra::Interface::Preconditioner>
                       &preconditioner_interface,
-                    const Teuchos::RCP<Epetra_Operator> &preconditioner);
+                    const Teuchos::RCP<Epetra_Operator> &preconditioner,
+                    const double                         newton_tolerance);
 
       /** GMRES iterations over all solves so far. */
       int
@@ -148,6 +156,7 @@ namespace gmpm
       const Teuchos::RCP<NOX::Epetra::Interface::Preconditioner>
                                           preconditioner_interface;
       const Teuchos::RCP<Epetra_Operator> preconditioner;
+      const double                        newton_tolerance;
 
       mutable bool preconditioner_constructed = false;
       int          total_iterations           = 0;

@@ -126,11 +126,33 @@ namespace gmpm
       double min_volume_ratio = std::numeric_limits<double>::infinity();
     };
 
+    /**
+     * Whether internal_force() assembles the grid force. With keep, the
+     * grains' force() and nodal stress are left as an earlier call at the
+     * same new_velocity() made them (assembled_force_count() tells whether
+     * one did), and only the points are visited: the implicit commit after
+     * the Newton evaluation at the solution.
+     */
+    enum class GridForce
+    {
+      assemble,
+      keep
+    };
+
     InternalWork
     internal_force(const double      dt,
                    const double      theta,
                    const PointUpdate update,
-                   Grains           &grains);
+                   Grains           &grains,
+                   const GridForce   grid_force = GridForce::assemble);
+
+    /**
+     * How many times internal_force() has assembled a grid force since
+     * this object was made: a grid force assembled at a count of n is
+     * still in the grains' force() while the count is n.
+     */
+    unsigned long
+    assembled_force_count() const;
 
     /** What grid_to_particles() measured for Eq. (85), on this rank. */
     struct TransferEnergy
@@ -333,6 +355,8 @@ namespace gmpm
     std::vector<GimpCache>                                  gimp_cache;
     /** The DoFs of gimp_cache[j] at entries j * dofs_per_point(). */
     std::vector<unsigned int> gimp_dofs;
+    /** The calls of internal_force() that assembled a grid force. */
+    unsigned long n_assembled_forces = 0;
   };
 
 
