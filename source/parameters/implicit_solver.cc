@@ -58,10 +58,11 @@ namespace gmpm
                           "constant",
                           Patterns::Selection("constant|Eisenstat-Walker"),
                           "constant: the linear solve stops at ||J dv + F|| "
-                          "<= gamma ||F||, Eqs. (103)-(104); "
+                          "<= eta ||F|| with eta = gamma, Eqs. (103)-(104); "
                           "Eisenstat-Walker: eta_k = 0.9 (||F_k|| / "
                           "||F_k-1||)^2 clipped to [1e-6, 0.1], starting at "
-                          "gamma.");
+                          "gamma. Either way eta is at least tol F_scale / "
+                          "(2 ||F||) (see Forcing term).");
         prm.declare_entry(
           "Line search",
           "full step",
