@@ -8,7 +8,9 @@
 //   evaluation at x, the commit assembles no grid force;
 // - after an evaluation at another state it assembles one;
 // - all three end in the same material points, the same grid velocities
-//   v^1 and the same ledgers, bit for bit.
+//   v^1 and the same ledgers, bit for bit, on every rank (the commit's
+//   choice is collective). The velocities x are perturbed by the local
+//   index of each unknown, so 1 and 2 ranks commit different states.
 
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/solvers/nonlinear_system.h>
@@ -28,7 +30,6 @@ namespace
     std::vector<double> state;
     unsigned long       assembled;
     double              theta_dissipation;
-    double              bond_work;
     bool                nodal_stress;
   };
 
@@ -69,7 +70,6 @@ namespace
     Committed c;
     c.assembled         = scene.transfer.assembled_force_count() - count;
     c.theta_dissipation = report.theta_dissipation;
-    c.bond_work         = report.grain_contact.bond_work;
     c.nodal_stress      = scene.grains[0]->has_stress();
     for (const auto &p : scene.points.handler())
       for (const double q : p.get_properties())
@@ -81,8 +81,16 @@ namespace
     c.state.push_back(report.grain_contact.normal_work);
     c.state.push_back(report.grain_contact.friction_work);
     c.state.push_back(report.walls.normal_work);
+    c.state.push_back(report.grain_contact.bond_work);
     c.state.push_back(report.plastic_dissipation);
+    c.state.push_back(report.theta_dissipation);
     return c;
+  }
+
+  bool
+  on_every_rank(const bool condition)
+  {
+    return Utilities::MPI::min(condition ? 1u : 0u, MPI_COMM_WORLD) == 1;
   }
 } // namespace
 
@@ -109,23 +117,20 @@ main(int argc, char **argv)
           << ", after a simplified one at x: " << after_simplified.assembled
           << ", after one at another state: " << after_other.assembled
           << std::endl;
-  deallog << "values compared: " << after_other.state.size() << std::endl;
+  deallog << "values compared: "
+          << Utilities::MPI::sum(after_other.state.size(), MPI_COMM_WORLD)
+          << std::endl;
   deallog << "same points, v^1 and ledgers bit for bit after a newton "
              "evaluation at x: "
-          << check(after_newton.state == after_other.state &&
-                   after_newton.theta_dissipation ==
-                     after_other.theta_dissipation &&
-                   after_newton.bond_work == after_other.bond_work)
+          << check(on_every_rank(after_newton.state == after_other.state))
           << std::endl;
   deallog << "after a simplified evaluation at x: "
-          << check(after_simplified.state == after_other.state &&
-                   after_simplified.theta_dissipation ==
-                     after_other.theta_dissipation &&
-                   after_simplified.bond_work == after_other.bond_work)
+          << check(on_every_rank(after_simplified.state == after_other.state))
           << std::endl;
   deallog << "the grains carry nodal stress: "
           << check(after_other.nodal_stress) << std::endl;
   deallog << std::setprecision(4)
           << "theta dissipation before the factor (J/m) = "
-          << after_other.theta_dissipation << std::endl;
+          << Utilities::MPI::sum(after_other.theta_dissipation, MPI_COMM_WORLD)
+          << std::endl;
 }
