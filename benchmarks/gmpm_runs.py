@@ -20,9 +20,10 @@ def build_gmpm():
     return os.path.join(os.environ.get("GMPM_BUILD_DIR", os.path.join(TOP, "build")), "gmpm")
 
 
-def run(gmpm, work, name, text, output=""):
-    """Run the scene @p text in @p work, output to @p work/name, with the
-    extra 'Output' entries @p output (later settings override earlier ones).
+def run(gmpm, work, name, text, output="", ranks=1):
+    """Run the scene @p text in @p work on @p ranks MPI ranks, output to
+    @p work/name, with the extra 'Output' entries @p output (later settings
+    override earlier ones).
     Returns the totals gmpm prints: steps, seconds of the time loop (from its
     particle-steps/s), max_energy_change and, for implicit runs, newton,
     linear, evaluations, builds, halvings (zero for explicit runs); the
@@ -31,7 +32,8 @@ def run(gmpm, work, name, text, output=""):
              "end\n" % (name, output))
     path = os.path.join(work, name + ".prm")
     open(path, "w").write(last_settings_only(text))
-    result = subprocess.run([gmpm, path], cwd=work, capture_output=True, text=True)
+    command = [gmpm, path] if ranks == 1 else ["mpirun", "-np", str(ranks), gmpm, path]
+    result = subprocess.run(command, cwd=work, capture_output=True, text=True)
     if result.returncode != 0:
         return {"failed": (result.stdout + result.stderr).strip().splitlines()[-1]}
     finished = re.search(r"Finished: (\d+) steps .*max \|E - E0\|/E_s = ([0-9.e+-]+|nan|inf); "

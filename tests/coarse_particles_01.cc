@@ -14,14 +14,18 @@
 // - diagonal() is e_i . M^l e_i of vmult() to round-off, and M^l is
 //   symmetric when the stress is zero;
 // - on 2 ranks (each holding half the points and unknowns) every level is
-//   the same as on one.
+//   the same as on one, and the levels are distributed: on level 1 no
+//   rank holds more than 60 % of the particles or owns more than 60 % of
+//   the unknowns (printed: the largest shares).
 
 #include <gmpm/multilevel/coarse_particle_levels.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
+#include <iomanip>
 #include <map>
+#include <numeric>
 #include <set>
 #include <tuple>
 
@@ -137,6 +141,8 @@ main(int argc, char **argv)
   for (unsigned int i = 0; i < unknowns.size(); ++i)
     fixed[i] = unknowns[i].node[1] == 4 && unknowns[i].component == 1;
   levels.hold(fixed);
+  // The held unit vectors at once: held columns take no part in M^l, so
+  // M^l e is D e on the held rows and zero elsewhere.
   {
     std::vector<double> restricted = unknown_mass;
     for (unsigned int l = 1; l <= levels.n_levels(); ++l)
@@ -153,17 +159,14 @@ main(int argc, char **argv)
               continue;
             ++held;
             e[i] = 1;
-            levels.vmult(l, e, Me);
-            e[i]                = 0;
-            double off_diagonal = 0;
-            for (unsigned int k = 0; k < Me.size(); ++k)
-              if (k != i)
-                off_diagonal = std::max(off_diagonal, std::abs(Me[k]));
-            wrong += !at_wall || coarse[i] != 0 || off_diagonal != 0 ||
-                         Me[i] != levels.diagonal(l)[i] ?
-                       1 :
-                       0;
+            wrong += !at_wall || coarse[i] != 0 ? 1 : 0;
           }
+        levels.vmult(l, e, Me);
+        for (unsigned int k = 0; k < Me.size(); ++k)
+          wrong += Me[k] != levels.diagonal(l)[k] * e[k] ? 1 : 0;
+        held    = Utilities::MPI::sum(held, MPI_COMM_WORLD);
+        on_line = Utilities::MPI::sum(on_line, MPI_COMM_WORLD);
+        wrong   = Utilities::MPI::sum(wrong, MPI_COMM_WORLD);
         deallog << "level " << l << ": " << held << " of " << on_line
                 << " y components on the wall line held; held ones on the "
                    "line, restricted to zero, rows diagonal: "
@@ -183,6 +186,20 @@ main(int argc, char **argv)
       deallog << "level " << l << ": " << s.n_cells[0] << " x " << s.n_cells[1]
               << " cells, " << s.n_particles << " particles, " << s.n_unknowns
               << " unknowns" << std::endl;
+      if (l == 1)
+        {
+          const double particle_share =
+            double(s.max_particles_per_rank) / s.n_particles;
+          const double unknown_share =
+            double(s.max_unknowns_per_rank) / s.n_unknowns;
+          deallog << "  largest share of one rank: particles " << std::fixed
+                  << std::setprecision(2) << particle_share << ", unknowns "
+                  << unknown_share << std::defaultfloat << std::setprecision(6)
+                  << "; divided among the ranks: "
+                  << check(n_ranks == 1 ||
+                           (particle_share < 0.6 && unknown_share < 0.6))
+                  << std::endl;
+        }
       deallog << "  particles: "
               << (l == 1 ? "one per occupied cell and grain: " :
                            "fewer than below, at least one per grain: ")
@@ -199,7 +216,7 @@ main(int argc, char **argv)
               << std::endl;
 
       // Prolongation of a bilinear field to the level below.
-      const unsigned int  n = s.n_unknowns;
+      const unsigned int  n = levels.n_unknowns(l);
       std::vector<double> u(n), one(n, 1.);
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -207,7 +224,7 @@ main(int argc, char **argv)
           u[i]          = bilinear(at.first, at.second);
         }
       const unsigned int n_below =
-        l == 1 ? unknowns.size() : levels.summary(l - 1).n_unknowns;
+        l == 1 ? unknowns.size() : levels.n_unknowns(l - 1);
       std::vector<double> Pu(n_below, 0.), P1(n_below, 0.);
       levels.prolongate(l, u, Pu);
       levels.prolongate(l, one, P1);
@@ -235,8 +252,7 @@ main(int argc, char **argv)
         Utilities::MPI::sum(n_below, MPI_COMM_WORLD);
       deallog << "  prolongation exact for a bilinear field (1e-14): "
               << check(error < 1e-14 * 30) << "; rows without every coarse "
-              << "node: " << incomplete << " of "
-              << (l == 1 ? total_below : n_below) << std::endl;
+              << "node: " << incomplete << " of " << total_below << std::endl;
 
       // The restriction is mass weighted: the lumped masses of the level
       // below restrict to this level's, which sum to dim times the mass.
@@ -248,24 +264,38 @@ main(int argc, char **argv)
       double restricted_sum = 0;
       for (const double r : restricted)
         restricted_sum += r;
+      restricted_sum = Utilities::MPI::sum(restricted_sum, MPI_COMM_WORLD);
       deallog << "  restricted lumped masses sum to dim x mass (1e-14): "
               << check(std::abs(restricted_sum - dim * mass) < 1e-14 * mass)
               << std::endl;
       restricted_below = restricted;
 
-      // diagonal() against vmult() of unit vectors; symmetry of M^l at
-      // zero stress is checked on a copy built without stress below.
+      // diagonal() against vmult() of unit vectors at every 7th unknown in
+      // the global numbering (rank by rank); symmetry of M^l at zero
+      // stress is checked on a copy built without stress below.
+      const std::vector<unsigned int> counts =
+        Utilities::MPI::all_gather(MPI_COMM_WORLD, n);
+      const unsigned int first =
+        std::accumulate(counts.begin(), counts.begin() + rank, 0u);
       double              diagonal_error = 0;
       std::vector<double> e(n, 0.), Me;
-      for (unsigned int i = 0; i < n; i += 7)
+      for (unsigned int g = 0; g < s.n_unknowns; g += 7)
         {
-          e[i] = 1;
+          const bool mine = g >= first && g < first + n;
+          if (mine)
+            e[g - first] = 1;
           levels.vmult(l, e, Me);
-          diagonal_error = std::max(diagonal_error,
-                                    std::abs(Me[i] - levels.diagonal(l)[i]) /
-                                      levels.diagonal(l)[i]);
-          e[i]           = 0;
+          if (mine)
+            {
+              const unsigned int i = g - first;
+              diagonal_error =
+                std::max(diagonal_error,
+                         std::abs(Me[i] - levels.diagonal(l)[i]) /
+                           levels.diagonal(l)[i]);
+              e[i] = 0;
+            }
         }
+      diagonal_error = Utilities::MPI::max(diagonal_error, MPI_COMM_WORLD);
       deallog << "  diagonal() = e_i . M e_i to 1e-13: "
               << check(diagonal_error < 1e-13) << std::endl;
       particles_below = s.n_particles;
@@ -274,18 +304,20 @@ main(int argc, char **argv)
       std::vector<double> x(n), y(n), Mx, My;
       for (unsigned int i = 0; i < n; ++i)
         {
-          x[i] = std::sin(1.3 * i);
-          y[i] = std::cos(0.7 * i + 0.2);
+          x[i] = std::sin(1.3 * (first + i));
+          y[i] = std::cos(0.7 * (first + i) + 0.2);
         }
       unstressed.vmult(l, x, Mx);
       unstressed.vmult(l, y, My);
-      double xMy = 0, yMx = 0, scale = 0;
+      std::vector<double> sums(3, 0.);
       for (unsigned int i = 0; i < n; ++i)
         {
-          xMy += x[i] * My[i];
-          yMx += y[i] * Mx[i];
-          scale += std::abs(x[i] * My[i]);
+          sums[0] += x[i] * My[i];
+          sums[1] += y[i] * Mx[i];
+          sums[2] += std::abs(x[i] * My[i]);
         }
+      Utilities::MPI::sum(sums, MPI_COMM_WORLD, sums);
+      const double xMy = sums[0], yMx = sums[1], scale = sums[2];
       deallog << "  M^l symmetric at zero stress to 1e-13: "
               << check(std::abs(xMy - yMx) < 1e-13 * scale) << std::endl;
     }

@@ -15,8 +15,9 @@
 //   iteration than weighted Jacobi (measured 2.56 geometric and 2.75
 //   multilevel, from the printed totals); the totals of the
 //   geometric multigrid and the multilevel V-cycle are printed, since
-//   their V-cycles do not depend on the partition (the same on 1 and 2
-//   ranks).
+//   their V-cycles do not depend on the partition up to the order of sums
+//   over the ranks (the same on 1 and 2 ranks, where both divide their
+//   coarse levels between the ranks).
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>

@@ -18,8 +18,10 @@
 //
 // Every step converges with no halving of dt, and both multilevel
 // preconditioners need fewer GMRES iterations per Newton iteration than
-// weighted Jacobi (multilevel: 5.0 in 3D, 9.33 against 10.0 periodic; the
-// coarse levels wrap around periodic sides).
+// weighted Jacobi (multilevel: 3.67 in 3D, 8.58 against 9.43 periodic; the
+// coarse levels wrap around periodic sides). On 2 ranks, where both
+// preconditioners divide their coarse levels between the ranks, the
+// printed counts are the same as on one.
 
 #include "run_scene.h"
 #include "scenes.h"

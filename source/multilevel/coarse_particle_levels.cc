@@ -1,11 +1,14 @@
 #include <gmpm/multilevel/coarse_particle_levels.h>
 #include <gmpm/transfer/q1_shape.h>
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
 #include <cmath>
-#include <map>
+#include <tuple>
 
 namespace gmpm
 {
@@ -34,31 +37,77 @@ namespace gmpm
 
 
     /**
-     * The five rules of Section 7 for the particles of one cell and grain:
-     * summed mass and volume, centre-of-mass position, volume-weighted
-     * stress.
+     * The owner of each key that some rank claims with a weight: the rank
+     * with the largest weight, the lowest of them on a tie. Returns the
+     * claimed keys in ascending order and their owners. Collective.
      */
-    template <int dim>
-    struct Accumulator
+    std::pair<std::vector<std::int64_t>, std::vector<unsigned int>>
+    agree_on_owners(const std::vector<std::pair<std::int64_t, double>> &claims,
+                    const MPI_Comm communicator)
     {
-      double                  mass   = 0;
-      double                  volume = 0;
-      Tensor<1, dim>          first_moment;
-      SymmetricTensor<2, dim> volume_stress;
-
-      void
-      add(const Point<dim>              &x,
-          const double                   m,
-          const double                   V,
-          const SymmetricTensor<2, dim> &sigma)
+      if (Utilities::MPI::n_mpi_processes(communicator) == 1)
+        {
+          std::pair<std::vector<std::int64_t>, std::vector<unsigned int>>
+            owners;
+          for (const auto &claim : claims)
+            owners.first.push_back(claim.first);
+          owners.second.assign(claims.size(), 0);
+          return owners;
+        }
+      struct Claim
       {
-        mass += m;
-        volume += V;
-        first_moment += m * x;
-        volume_stress += V * sigma;
-      }
-    };
+        std::int64_t key;
+        double       weight;
+        unsigned int rank;
+      };
+      std::vector<Claim> all;
+      const auto gathered = Utilities::MPI::all_gather(communicator, claims);
+      for (unsigned int r = 0; r < gathered.size(); ++r)
+        for (const auto &[key, weight] : gathered[r])
+          all.push_back({key, weight, r});
+      std::sort(all.begin(), all.end(), [](const Claim &a, const Claim &b) {
+        return a.key < b.key ||
+               (a.key == b.key && (a.weight > b.weight ||
+                                   (a.weight == b.weight && a.rank < b.rank)));
+      });
+      std::pair<std::vector<std::int64_t>, std::vector<unsigned int>> owners;
+      for (const Claim &c : all)
+        if (owners.first.empty() || owners.first.back() != c.key)
+          {
+            owners.first.push_back(c.key);
+            owners.second.push_back(c.rank);
+          }
+      return owners;
+    }
   } // namespace
+
+
+  template <int dim>
+  typename CoarseParticleLevels<dim>::Key
+  CoarseParticleLevels<dim>::key(
+    const unsigned int                   grain,
+    const std::array<unsigned int, dim> &index) const
+  {
+    Key k = grain;
+    for (unsigned int d = 0; d < dim; ++d)
+      k = k * key_base + index[d];
+    return k;
+  }
+
+
+  template <int dim>
+  std::pair<unsigned int, std::array<unsigned int, dim>>
+  CoarseParticleLevels<dim>::unpack(Key k) const
+  {
+    std::pair<unsigned int, std::array<unsigned int, dim>> result;
+    for (unsigned int d = dim; d-- > 0;)
+      {
+        result.second[d] = k % key_base;
+        k /= key_base;
+      }
+    result.first = k;
+    return result;
+  }
 
 
   template <int dim>
@@ -71,12 +120,11 @@ namespace gmpm
     const double                                           theta_dt,
     const unsigned int                                     n_levels,
     const MPI_Comm                                         communicator)
-    : elasticity(grain_elasticity)
+    : key_base(1)
+    , elasticity(grain_elasticity)
     , theta_dt(theta_dt)
     , communicator(communicator)
   {
-    constexpr unsigned int n_sym =
-      SymmetricTensor<2, dim>::n_independent_components;
     std::array<unsigned int, dim> n_cells;
     Tensor<1, dim>                spacing;
     for (unsigned int d = 0; d < dim; ++d)
@@ -84,6 +132,7 @@ namespace gmpm
         periodic[d] = lattice.periodic[d];
         n_cells[d]  = lattice.n_cells[d];
         spacing[d]  = lattice.spacing[d];
+        key_base    = std::max<Key>(key_base, n_cells[d] + 1);
       }
     // Whether the grid of n cells coarsens by 2: at least 2 cells along
     // every direction, an even number along a periodic one.
@@ -103,60 +152,26 @@ namespace gmpm
       return;
 
     // Level 1: a particle per occupied cell of the run's grid and grain,
-    // from this rank's points, gathered on every rank in the order of
-    // (grain, cell).
-    using Key = std::pair<unsigned int, std::array<unsigned int, dim>>;
-    std::map<Key, Accumulator<dim>> cells;
+    // from the sums over its points; its rows below are the system's
+    // unknowns on this rank.
+    std::map<Key, Sums> sums;
     for (const FinePoint &p : points)
       {
         Point<dim> x;
         for (unsigned int d = 0; d < dim; ++d)
           x[d] = p.cell[d] + p.xi[d];
-        cells[{p.grain, p.cell}].add(x, p.mass, p.volume, p.stress);
+        sums[key(p.grain, p.cell)].add(x, p.mass, p.volume, p.stress);
       }
-    const unsigned int  row = 1 + 2 * dim + 2 + n_sym;
-    std::vector<double> local;
-    local.reserve(row * cells.size());
-    for (const auto &[key, a] : cells)
+    Rows below;
+    for (const auto &u : fine_unknowns)
       {
-        local.push_back(key.first);
-        for (unsigned int d = 0; d < dim; ++d)
-          local.push_back(key.second[d]);
-        for (unsigned int d = 0; d < dim; ++d)
-          local.push_back(a.first_moment[d] / a.mass);
-        local.push_back(a.mass);
-        local.push_back(a.volume);
-        for (unsigned int k = 0; k < n_sym; ++k)
-          local.push_back(a.volume_stress.access_raw_entry(k) / a.volume);
+        std::array<unsigned int, dim> node;
+        std::copy(u.node.begin(), u.node.begin() + dim, node.begin());
+        below.nodes.push_back(key(u.block, node));
+        below.components.push_back(u.component);
       }
-    std::vector<std::pair<Key, Particle>> gathered;
-    for (const auto &received : Utilities::MPI::all_gather(communicator, local))
-      for (unsigned int k = 0; k + row <= received.size(); k += row)
-        {
-          const double *r = received.data() + k;
-          Key           key;
-          Particle      p;
-          key.first = p.grain = static_cast<unsigned int>(r[0]);
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              key.second[d] = static_cast<unsigned int>(r[1 + d]);
-              p.position[d] = r[1 + dim + d];
-            }
-          p.mass   = r[1 + 2 * dim];
-          p.volume = r[2 + 2 * dim];
-          for (unsigned int s = 0; s < n_sym; ++s)
-            p.stress.access_raw_entry(s) = r[3 + 2 * dim + s];
-          gathered.emplace_back(key, p);
-        }
-    std::stable_sort(gathered.begin(),
-                     gathered.end(),
-                     [](const auto &a, const auto &b) {
-                       return a.first < b.first;
-                     });
+    below.mass = fine_mass;
 
-    std::vector<Particle> particles;
-    for (const auto &entry : gathered)
-      particles.push_back(entry.second);
     double scale = 1;
     while (true)
       {
@@ -166,108 +181,120 @@ namespace gmpm
         level.n_cells   = n_cells;
         level.scale     = scale;
         level.spacing   = scale * spacing;
-        level.particles = std::move(particles);
-        discretize(level);
+        level.particles = particles_from(sums);
+        discretize(level, below);
         levels.push_back(std::move(level));
         if (levels.size() + 1 >= n_levels || !coarsens(n_cells))
           break;
         // The next level's particles: one per cell of this level and grain.
-        std::map<Key, Accumulator<dim>> next;
-        for (const Particle &p : levels.back().particles)
+        const Level &last = levels.back();
+        sums.clear();
+        for (const Particle &p : last.particles)
           {
             Point<dim> xi;
             const auto cell = cell_of<dim>(p.position / scale, n_cells, xi);
-            next[{p.grain, cell}].add(p.position, p.mass, p.volume, p.stress);
+            sums[key(p.grain, cell)].add(p.position,
+                                         p.mass,
+                                         p.volume,
+                                         p.stress);
           }
-        particles.clear();
-        for (const auto &[key, a] : next)
-          particles.push_back({key.first,
-                               Point<dim>(a.first_moment / a.mass),
-                               a.mass,
-                               a.volume,
-                               a.volume_stress / a.volume});
+        below = Rows();
+        for (unsigned int i = 0; i < last.mass.size(); ++i)
+          {
+            below.nodes.push_back(last.nodes[i / dim]);
+            below.components.push_back(i % dim);
+          }
+        below.mass = last.mass;
       }
 
-    // lambda_max(D^-1 M^l) by power iteration, the same on every rank.
     for (unsigned int l = 1; l <= levels.size(); ++l)
+      levels[l - 1].max_eigenvalue = estimate_max_eigenvalue(l);
+  }
+
+
+  template <int dim>
+  std::vector<typename CoarseParticleLevels<dim>::Particle>
+  CoarseParticleLevels<dim>::particles_from(
+    const std::map<Key, Sums> &sums) const
+  {
+    constexpr unsigned int n_sym =
+      SymmetricTensor<2, dim>::n_independent_components;
+    std::map<Key, Sums> total;
+    if (Utilities::MPI::n_mpi_processes(communicator) == 1)
+      total = sums;
+    else
       {
-        Level              &level = levels[l - 1];
-        std::vector<double> v(level.mass.size()), Mv;
-        for (unsigned int i = 0; i < v.size(); ++i)
-          v[i] = 1 + 0.5 * std::sin(1.7 * i * i + 0.3 * i);
-        for (unsigned int k = 0; k < 30 && !v.empty(); ++k)
+        // Each cell's sums go to the rank that holds most of its mass and
+        // are added there in the order of the ranks.
+        std::vector<std::pair<Key, double>> claims;
+        for (const auto &[k, s] : sums)
+          claims.emplace_back(k, s.mass);
+        const auto owners = agree_on_owners(claims, communicator);
+        std::map<unsigned int, std::pair<std::vector<Key>, std::vector<double>>>
+          to_owner;
+        for (const auto &[k, s] : sums)
           {
-            vmult(l, v, Mv);
-            double norm_v = 0, norm_Mv = 0;
-            for (unsigned int i = 0; i < v.size(); ++i)
-              {
-                Mv[i] /= level.diagonal[i];
-                norm_v += v[i] * v[i];
-                norm_Mv += Mv[i] * Mv[i];
-              }
-            level.max_eigenvalue = std::sqrt(norm_Mv / norm_v);
-            for (unsigned int i = 0; i < v.size(); ++i)
-              v[i] = Mv[i] / std::sqrt(norm_Mv);
+            const auto found =
+              std::lower_bound(owners.first.begin(), owners.first.end(), k);
+            auto &message =
+              to_owner[owners.second[found - owners.first.begin()]];
+            message.first.push_back(k);
+            message.second.push_back(s.mass);
+            message.second.push_back(s.volume);
+            for (unsigned int d = 0; d < dim; ++d)
+              message.second.push_back(s.first_moment[d]);
+            for (unsigned int c = 0; c < n_sym; ++c)
+              message.second.push_back(s.volume_stress.access_raw_entry(c));
           }
+        for (const auto &[rank, message] :
+             Utilities::MPI::some_to_some(communicator, to_owner))
+          for (unsigned int j = 0; j < message.first.size(); ++j)
+            {
+              const double *v = message.second.data() + j * (2 + dim + n_sym);
+              Sums         &s = total[message.first[j]];
+              s.mass += v[0];
+              s.volume += v[1];
+              for (unsigned int d = 0; d < dim; ++d)
+                s.first_moment[d] += v[2 + d];
+              for (unsigned int c = 0; c < n_sym; ++c)
+                s.volume_stress.access_raw_entry(c) += v[2 + dim + c];
+            }
       }
 
-    // Prolongation weights and restriction factors, finest coarse level
-    // first: its rows are this rank's unknowns of the system.
-    for (unsigned int l = 0; l < levels.size(); ++l)
+    // The five rules of Section 7: summed mass and volume, centre-of-mass
+    // position, volume-weighted stress.
+    std::vector<Particle> particles;
+    particles.reserve(total.size());
+    for (const auto &[k, s] : total)
       {
-        std::vector<unsigned int>                  grains, components;
-        std::vector<std::array<unsigned int, dim>> nodes;
-        std::vector<double>                        mass_below;
-        if (l == 0)
-          {
-            for (const auto &u : fine_unknowns)
-              {
-                grains.push_back(u.block);
-                std::array<unsigned int, dim> node;
-                std::copy(u.node.begin(), u.node.begin() + dim, node.begin());
-                nodes.push_back(node);
-                components.push_back(u.component);
-              }
-            mass_below = fine_mass;
-          }
-        else
-          {
-            const Level &below = levels[l - 1];
-            for (unsigned int i = 0; i < below.mass.size(); ++i)
-              {
-                grains.push_back(below.nodes[i / dim].first);
-                nodes.push_back(below.nodes[i / dim].second);
-                components.push_back(i % dim);
-              }
-            mass_below = below.mass;
-          }
-        Level &level   = levels[l];
-        level.to_finer = weights_to(level, grains, nodes, components);
-        std::vector<double> restricted_mass(level.mass.size(), 0.);
-        const Weights      &w = level.to_finer;
-        for (unsigned int r = 0; r + 1 < w.row_start.size(); ++r)
-          for (unsigned int k = w.row_start[r]; k < w.row_start[r + 1]; ++k)
-            restricted_mass[w.column[k]] += w.weight[k] * mass_below[r];
-        if (l == 0)
-          Utilities::MPI::sum(restricted_mass, communicator, restricted_mass);
-        level.restriction_scale.resize(level.mass.size());
-        for (unsigned int i = 0; i < level.mass.size(); ++i)
-          level.restriction_scale[i] =
-            restricted_mass[i] > 0 ? level.mass[i] / restricted_mass[i] : 0.;
+        Particle p;
+        p.grain  = unpack(k).first;
+        p.mass   = s.mass;
+        p.volume = s.volume;
+        for (unsigned int d = 0; d < dim; ++d)
+          p.position[d] = s.first_moment[d] / s.mass;
+        for (unsigned int c = 0; c < n_sym; ++c)
+          p.stress.access_raw_entry(c) =
+            s.volume_stress.access_raw_entry(c) / s.volume;
+        particles.push_back(p);
       }
+    return particles;
   }
 
 
   template <int dim>
   void
-  CoarseParticleLevels<dim>::discretize(Level &level) const
+  CoarseParticleLevels<dim>::discretize(Level &level, const Rows &below) const
   {
-    // The nodes with mass, numbered in the order of (grain, node).
-    using Node = std::pair<unsigned int, std::array<unsigned int, dim>>;
-    const unsigned int                     n_particles = level.particles.size();
-    std::vector<std::array<Node, n_nodes>> particle_nodes(n_particles);
+    const unsigned int n_particles = level.particles.size();
+    const unsigned int this_rank =
+      Utilities::MPI::this_mpi_process(communicator);
+
+    // Each particle's cell nodes, shape values and gradients, and this
+    // rank's share of the lumped mass (36) of the nodes it weighs on.
+    std::vector<std::array<Key, n_nodes>>    particle_nodes(n_particles);
     std::vector<std::array<double, n_nodes>> values(n_particles);
-    std::map<Node, unsigned int>             node_number;
+    std::map<Key, double>                    partial_mass;
     level.particle_gradients.resize(n_particles);
     for (unsigned int p = 0; p < n_particles; ++p)
       {
@@ -279,52 +306,178 @@ namespace gmpm
         Q1Shape<dim>::evaluate(xi, values[p].data(), dN_dxi); // Eq. (14)
         for (unsigned int k = 0; k < n_nodes; ++k)
           {
-            Node &node = particle_nodes[p][k];
-            node.first = particle.grain;
+            std::array<unsigned int, dim> node;
             for (unsigned int d = 0; d < dim; ++d)
               {
-                node.second[d] = cell[d] + ((k >> d) & 1);
+                node[d] = cell[d] + ((k >> d) & 1);
                 if (periodic[d])
-                  node.second[d] %= level.n_cells[d];
+                  node[d] %= level.n_cells[d];
                 level.particle_gradients[p][k][d] =
                   dN_dxi[k][d] / level.spacing[d]; // Eq. (20)
               }
+            particle_nodes[p][k] = key(particle.grain, node);
             if (values[p][k] > 0)
-              node_number.emplace(node, 0);
+              partial_mass[particle_nodes[p][k]] +=
+                particle.mass * values[p][k];
           }
-      }
-    unsigned int n = 0;
-    for (auto &[node, number] : node_number)
-      {
-        number = n++;
-        level.nodes.push_back(node);
       }
 
-    // Lumped masses, Eq. (36), and the particles' unknowns.
-    level.mass.assign(dim * n, 0.);
-    level.particle_unknowns.resize(n_particles);
-    for (unsigned int p = 0; p < n_particles; ++p)
+    // The nodes with mass on any rank in the order of (grain, node), their
+    // owners, and their global numbers: by owner, then (grain, node).
+    std::vector<Key>          all_nodes;
+    std::vector<unsigned int> owner;
+    {
+      std::vector<std::pair<Key, double>> claims(partial_mass.begin(),
+                                                 partial_mass.end());
+      std::tie(all_nodes, owner) = agree_on_owners(claims, communicator);
+    }
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
+    std::vector<unsigned int> first_of_rank(n_ranks + 1, 0);
+    for (const unsigned int r : owner)
+      ++first_of_rank[r + 1];
+    for (unsigned int r = 0; r < n_ranks; ++r)
+      first_of_rank[r + 1] += first_of_rank[r];
+    std::vector<types::global_dof_index> global_node(all_nodes.size());
+    {
+      std::vector<unsigned int> next = first_of_rank;
+      for (unsigned int j = 0; j < all_nodes.size(); ++j)
+        global_node[j] = next[owner[j]]++;
+    }
+    const auto position_of = [&](const Key k) -> int {
+      const auto found =
+        std::lower_bound(all_nodes.begin(), all_nodes.end(), k);
+      return found == all_nodes.end() || *found != k ?
+               -1 :
+               int(found - all_nodes.begin());
+    };
+
+    // The prolongation's rows: node i of the level below lies at i / 2 of
+    // this one, weight 1 at an even i, 1/2 on each side at an odd one.
+    std::vector<std::pair<int, double>> row_entries;
+    std::vector<unsigned int>           row_start{0};
+    for (unsigned int r = 0; r < below.nodes.size(); ++r)
       {
+        const auto [grain, fine_node] = unpack(below.nodes[r]);
+        std::array<std::array<std::pair<unsigned int, double>, 2>, dim> f;
+        std::array<unsigned int, dim>                                   n_f;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const unsigned int i = fine_node[d];
+            if (i % 2 == 0)
+              {
+                f[d][0] = {i / 2, 1.};
+                n_f[d]  = 1;
+              }
+            else
+              {
+                unsigned int upper = (i + 1) / 2;
+                if (periodic[d])
+                  upper %= level.n_cells[d];
+                f[d][0] = {(i - 1) / 2, 0.5};
+                f[d][1] = {upper, 0.5};
+                n_f[d]  = 2;
+              }
+          }
         for (unsigned int k = 0; k < n_nodes; ++k)
           {
-            const auto found = node_number.find(particle_nodes[p][k]);
-            if (found == node_number.end())
-              {
-                level.particle_unknowns[p][k] = -1;
-                continue;
-              }
-            const unsigned int i          = dim * found->second;
-            level.particle_unknowns[p][k] = int(i);
+            std::array<unsigned int, dim> node;
+            double                        weight = 1;
+            bool                          exists = true;
             for (unsigned int d = 0; d < dim; ++d)
-              level.mass[i + d] += level.particles[p].mass * values[p][k];
+              {
+                const unsigned int side = (k >> d) & 1;
+                if (side >= n_f[d])
+                  exists = false;
+                else
+                  {
+                    node[d] = f[d][side].first;
+                    weight *= f[d][side].second;
+                  }
+              }
+            const int j = exists ? position_of(key(grain, node)) : -1;
+            if (j >= 0)
+              row_entries.emplace_back(j, weight);
           }
+        row_start.push_back(row_entries.size());
+        level.to_finer.on_normal_line.push_back(
+          fine_node[below.components[r]] % 2 == 0);
       }
+
+    // Owned unknowns (dim per owned node) and the ghosts that this rank's
+    // particles and rows refer to.
+    const types::global_dof_index n_global = dim * all_nodes.size();
+    IndexSet                      owned(n_global), ghosts(n_global);
+    owned.add_range(dim * first_of_rank[this_rank],
+                    dim * first_of_rank[this_rank + 1]);
+    const auto add_ghost = [&](const int j) {
+      if (j >= 0 && owner[j] != this_rank)
+        ghosts.add_range(dim * global_node[j], dim * (global_node[j] + 1));
+    };
+    for (const auto &[j, weight] : row_entries)
+      add_ghost(j);
+    std::vector<std::array<int, n_nodes>> node_position(n_particles);
+    for (unsigned int p = 0; p < n_particles; ++p)
+      for (unsigned int k = 0; k < n_nodes; ++k)
+        {
+          node_position[p][k] = position_of(particle_nodes[p][k]);
+          add_ghost(node_position[p][k]);
+        }
+    ghosts.compress();
+    level.partitioner =
+      std::make_shared<Utilities::MPI::Partitioner>(owned,
+                                                    ghosts,
+                                                    communicator);
+    level.in.reinit(level.partitioner);
+    level.out.reinit(level.partitioner);
+    const auto local_unknown = [&](const int j) {
+      return int(level.partitioner->global_to_local(dim * global_node[j]));
+    };
+
+    // The local nodes, owned in the order of (grain, node), then ghosts;
+    // the power iteration starts from a vector of the position of each
+    // unknown in the order of (grain, node, component).
+    const unsigned int n_owned = level.partitioner->locally_owned_size();
+    level.nodes.resize((n_owned + level.partitioner->n_ghost_indices()) / dim);
+    level.start.resize(n_owned);
+    for (unsigned int j = 0; j < all_nodes.size(); ++j)
+      if (owner[j] == this_rank || ghosts.is_element(dim * global_node[j]))
+        {
+          const unsigned int i = local_unknown(j);
+          level.nodes[i / dim] = all_nodes[j];
+          for (unsigned int c = 0; c < dim && i < n_owned; ++c)
+            {
+              const double q     = dim * j + c;
+              level.start[i + c] = 1 + 0.5 * std::sin(1.7 * q * q + 0.3 * q);
+            }
+        }
+
+    // Lumped masses, Eq. (36), and the particles' unknowns.
+    LinearAlgebra::distributed::Vector<double> &sum = level.out;
+    sum                                             = 0.;
+    level.particle_unknowns.resize(n_particles);
+    for (unsigned int p = 0; p < n_particles; ++p)
+      for (unsigned int k = 0; k < n_nodes; ++k)
+        {
+          if (node_position[p][k] < 0)
+            {
+              level.particle_unknowns[p][k] = -1;
+              continue;
+            }
+          const int i                   = local_unknown(node_position[p][k]);
+          level.particle_unknowns[p][k] = i;
+          for (unsigned int d = 0; d < dim; ++d)
+            sum.local_element(i + d) += level.particles[p].mass * values[p][k];
+        }
+    sum.compress(VectorOperation::add);
+    level.mass.assign(sum.begin(), sum.begin() + n_owned);
 
     // The diagonal of M^l, Eq. (118): with y = e_a at node k, grad y = e_a
     // (x) g and
     // (T : grad^s y + sigma tr grad y) g has the a-th component
     // (lambda + mu) g_a^2 + mu |g|^2 + g_a (sigma g)_a.
-    level.diagonal = level.mass;
+    sum = 0.;
+    for (unsigned int i = 0; i < n_owned; ++i)
+      sum.local_element(i) = level.mass[i];
     const double c = theta_dt * theta_dt;
     for (unsigned int p = 0; p < n_particles; ++p)
       {
@@ -336,83 +489,65 @@ namespace gmpm
               const Tensor<1, dim> &g       = level.particle_gradients[p][k];
               const Tensor<1, dim>  sigma_g = particle.stress * g;
               for (unsigned int a = 0; a < dim; ++a)
-                level.diagonal[level.particle_unknowns[p][k] + a] +=
+                sum.local_element(level.particle_unknowns[p][k] + a) +=
                   c * particle.volume *
                   ((T.lambda + T.mu) * g[a] * g[a] + T.mu * (g * g) +
                    g[a] * sigma_g[a]);
             }
       }
-    for (unsigned int i = 0; i < level.diagonal.size(); ++i)
+    sum.compress(VectorOperation::add);
+    level.diagonal.assign(sum.begin(), sum.begin() + n_owned);
+    for (unsigned int i = 0; i < n_owned; ++i)
       if (!(level.diagonal[i] > 0) || !std::isfinite(level.diagonal[i]))
         level.diagonal[i] = level.mass[i];
+
+    // The prolongation in local unknowns, and the factors of the mass-
+    // weighted restriction from the masses below.
+    Weights &w  = level.to_finer;
+    w.row_start = row_start;
+    sum         = 0.;
+    for (unsigned int r = 0; r < below.nodes.size(); ++r)
+      for (unsigned int k = row_start[r]; k < row_start[r + 1]; ++k)
+        {
+          const unsigned int column =
+            local_unknown(row_entries[k].first) + below.components[r];
+          w.column.push_back(column);
+          w.weight.push_back(row_entries[k].second);
+          sum.local_element(column) += row_entries[k].second * below.mass[r];
+        }
+    sum.compress(VectorOperation::add);
+    level.restriction_scale.resize(n_owned);
+    for (unsigned int i = 0; i < n_owned; ++i)
+      level.restriction_scale[i] =
+        sum.local_element(i) > 0 ? level.mass[i] / sum.local_element(i) : 0.;
   }
 
 
   template <int dim>
-  typename CoarseParticleLevels<dim>::Weights
-  CoarseParticleLevels<dim>::weights_to(
-    const Level                                      &coarse,
-    const std::vector<unsigned int>                  &grains,
-    const std::vector<std::array<unsigned int, dim>> &nodes,
-    const std::vector<unsigned int>                  &components) const
+  double
+  CoarseParticleLevels<dim>::estimate_max_eigenvalue(const unsigned int l) const
   {
-    Weights w;
-    w.row_start.push_back(0);
-    for (unsigned int r = 0; r < grains.size(); ++r)
+    const Level &level = levels[l - 1];
+    if (level.partitioner->size() == 0)
+      return 1;
+    std::vector<double> v      = level.start, Mv;
+    double              lambda = 1;
+    for (unsigned int k = 0; k < 30; ++k)
       {
-        // Node i of the level below lies at i / 2 of the coarse one:
-        // weight 1 at an even i, 1/2 on each side at an odd one.
-        std::array<std::array<std::pair<unsigned int, double>, 2>, dim> f;
-        std::array<unsigned int, dim>                                   n_f;
-        for (unsigned int d = 0; d < dim; ++d)
+        vmult(l, v, Mv);
+        std::vector<double> norms(2, 0.);
+        for (unsigned int i = 0; i < v.size(); ++i)
           {
-            const unsigned int i = nodes[r][d];
-            if (i % 2 == 0)
-              {
-                f[d][0] = {i / 2, 1.};
-                n_f[d]  = 1;
-              }
-            else
-              {
-                unsigned int upper = (i + 1) / 2;
-                if (periodic[d])
-                  upper %= coarse.n_cells[d];
-                f[d][0] = {(i - 1) / 2, 0.5};
-                f[d][1] = {upper, 0.5};
-                n_f[d]  = 2;
-              }
+            Mv[i] /= level.diagonal[i];
+            norms[0] += v[i] * v[i];
+            norms[1] += Mv[i] * Mv[i];
           }
-        for (unsigned int k = 0; k < n_nodes; ++k)
-          {
-            std::pair<unsigned int, std::array<unsigned int, dim>> node;
-            node.first    = grains[r];
-            double weight = 1;
-            bool   exists = true;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                const unsigned int side = (k >> d) & 1;
-                if (side >= n_f[d])
-                  exists = false;
-                else
-                  {
-                    node.second[d] = f[d][side].first;
-                    weight *= f[d][side].second;
-                  }
-              }
-            if (!exists)
-              continue;
-            const auto found =
-              std::lower_bound(coarse.nodes.begin(), coarse.nodes.end(), node);
-            if (found == coarse.nodes.end() || *found != node)
-              continue;
-            w.column.push_back(dim * (found - coarse.nodes.begin()) +
-                               components[r]);
-            w.weight.push_back(weight);
-          }
-        w.row_start.push_back(w.column.size());
-        w.on_normal_line.push_back(nodes[r][components[r]] % 2 == 0);
+        Utilities::MPI::sum(norms, communicator, norms);
+        lambda = std::sqrt(norms[1] / norms[0]);
+        for (unsigned int i = 0; i < v.size(); ++i)
+          v[i] = Mv[i] / std::sqrt(norms[1]);
       }
-    return w;
+    return lambda;
   }
 
 
@@ -421,18 +556,23 @@ namespace gmpm
   CoarseParticleLevels<dim>::hold(const std::vector<bool> &fixed)
   {
     const std::vector<bool> *below = &fixed;
-    for (unsigned int l = 0; l < levels.size(); ++l)
+    for (Level &level : levels)
       {
-        Level           &level = levels[l];
-        const Weights   &w     = level.to_finer;
-        std::vector<int> held(level.mass.size(), 0);
+        const Weights &w    = level.to_finer;
+        auto          &held = level.out;
+        held                = 0.;
         for (unsigned int r = 0; r + 1 < w.row_start.size(); ++r)
           if ((*below)[r] && w.on_normal_line[r])
             for (unsigned int k = w.row_start[r]; k < w.row_start[r + 1]; ++k)
-              held[w.column[k]] = 1;
-        if (l == 0)
-          Utilities::MPI::max(held, communicator, held);
-        level.held.assign(held.begin(), held.end());
+              held.local_element(w.column[k]) = 1;
+        held.compress(VectorOperation::max);
+        held.update_ghost_values();
+        level.held.resize(level.nodes.size() * dim);
+        for (unsigned int i = 0; i < level.held.size(); ++i)
+          level.held[i] = held.local_element(i) > 0;
+        held.zero_out_ghost_values();
+        // The owned unknowns come first: they are the rows of the next
+        // level's prolongation.
         below = &level.held;
       }
   }
@@ -471,9 +611,13 @@ namespace gmpm
                                    std::vector<double>       &My) const
   {
     const Level &level = levels[l - 1];
-    My.resize(y.size());
+    auto        &Y     = level.in;
+    auto        &sum   = level.out;
+    std::copy(y.begin(), y.end(), Y.begin());
+    Y.update_ghost_values();
+    sum = 0.;
     for (unsigned int i = 0; i < y.size(); ++i)
-      My[i] = level.mass[i] * y[i];
+      sum.local_element(i) = level.mass[i] * y[i];
     const auto   held = [&](const unsigned int i) { return is_held(l, i); };
     const double c    = theta_dt * theta_dt;
     for (unsigned int p = 0; p < level.particles.size(); ++p)
@@ -485,7 +629,7 @@ namespace gmpm
           if (unknowns[k] >= 0)
             for (unsigned int a = 0; a < dim; ++a)
               if (!held(unknowns[k] + a))
-                grad_y[a] += y[unknowns[k] + a] * gradients[k];
+                grad_y[a] += Y.local_element(unknowns[k] + a) * gradients[k];
         // Eq. (118) by the derivative of the trial stress (40) and
         // volume (39) at n + theta: T : grad^s y + sigma tr grad y.
         const Elasticity             &T  = elasticity[level.particles[p].grain];
@@ -499,13 +643,14 @@ namespace gmpm
             {
               const Tensor<1, dim> f = V * (stress * gradients[k]);
               for (unsigned int a = 0; a < dim; ++a)
-                My[unknowns[k] + a] += f[a];
+                sum.local_element(unknowns[k] + a) += f[a];
             }
       }
+    sum.compress(VectorOperation::add);
     // A held unknown's row is its diagonal alone.
+    My.resize(y.size());
     for (unsigned int i = 0; i < y.size(); ++i)
-      if (held(i))
-        My[i] = level.diagonal[i] * y[i];
+      My[i] = held(i) ? level.diagonal[i] * y[i] : sum.local_element(i);
   }
 
 
@@ -533,15 +678,17 @@ namespace gmpm
   {
     const Level   &level = levels[l - 1];
     const Weights &w     = level.to_finer;
-    coarse.assign(level.mass.size(), 0.);
+    auto          &sum   = level.out;
+    sum                  = 0.;
     for (unsigned int r = 0; r + 1 < w.row_start.size(); ++r)
       for (unsigned int k = w.row_start[r]; k < w.row_start[r + 1]; ++k)
-        coarse[w.column[k]] += w.weight[k] * fine[r];
-    if (l == 1)
-      Utilities::MPI::sum(coarse, communicator, coarse);
+        sum.local_element(w.column[k]) += w.weight[k] * fine[r];
+    sum.compress(VectorOperation::add);
     // Mass weighted (Section 7.2): s_I = m_I sum_i w_Ii E_i / sum_i w_Ii m_i.
+    coarse.resize(level.mass.size());
     for (unsigned int i = 0; i < coarse.size(); ++i)
-      coarse[i] *= is_held(l, i) ? 0. : level.restriction_scale[i];
+      coarse[i] =
+        is_held(l, i) ? 0. : sum.local_element(i) * level.restriction_scale[i];
   }
 
 
@@ -551,10 +698,14 @@ namespace gmpm
                                         const std::vector<double> &coarse,
                                         std::vector<double>       &fine) const
   {
-    const Weights &w = levels[l - 1].to_finer;
+    const Level   &level = levels[l - 1];
+    const Weights &w     = level.to_finer;
+    auto          &C     = level.in;
+    std::copy(coarse.begin(), coarse.end(), C.begin());
+    C.update_ghost_values();
     for (unsigned int r = 0; r + 1 < w.row_start.size(); ++r)
       for (unsigned int k = w.row_start[r]; k < w.row_start[r + 1]; ++k)
-        fine[r] += w.weight[k] * coarse[w.column[k]];
+        fine[r] += w.weight[k] * C.local_element(w.column[k]);
   }
 
 
@@ -564,9 +715,14 @@ namespace gmpm
   {
     const Level &level = levels[l - 1];
     Summary      s;
-    s.n_particles = level.particles.size();
-    s.n_unknowns  = level.mass.size();
-    s.n_cells     = level.n_cells;
+    s.n_particles =
+      Utilities::MPI::sum<unsigned int>(level.particles.size(), communicator);
+    s.n_unknowns = level.partitioner->size();
+    s.n_cells    = level.n_cells;
+    s.max_particles_per_rank =
+      Utilities::MPI::max<unsigned int>(level.particles.size(), communicator);
+    s.max_unknowns_per_rank =
+      Utilities::MPI::max<unsigned int>(level.mass.size(), communicator);
     for (const Particle &p : level.particles)
       {
         s.mass += p.mass;
@@ -575,6 +731,10 @@ namespace gmpm
       }
     for (unsigned int i = 0; i < level.mass.size(); i += dim)
       s.nodal_mass += level.mass[i];
+    s.mass         = Utilities::MPI::sum(s.mass, communicator);
+    s.volume       = Utilities::MPI::sum(s.volume, communicator);
+    s.first_moment = Utilities::MPI::sum(s.first_moment, communicator);
+    s.nodal_mass   = Utilities::MPI::sum(s.nodal_mass, communicator);
     return s;
   }
 
@@ -585,9 +745,10 @@ namespace gmpm
                                       const unsigned int i) const
   {
     const Level &level = levels[l - 1];
+    const auto   node  = unpack(level.nodes[i / dim]).second;
     Point<dim>   x;
     for (unsigned int d = 0; d < dim; ++d)
-      x[d] = level.nodes[i / dim].second[d] * level.scale;
+      x[d] = node[d] * level.scale;
     return {x, i % dim};
   }
 

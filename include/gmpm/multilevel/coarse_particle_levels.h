@@ -5,11 +5,17 @@
 #include <gmpm/solvers/nonlinear_system.h>
 
 #include <deal.II/base/geometry_info.h>
+#include <deal.II/base/partitioner.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include <deal.II/lac/la_parallel_vector.h>
+
 #include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
 #include <mpi.h>
 #include <vector>
 
@@ -39,10 +45,18 @@ namespace gmpm
    * s_I = m_I sum_i w_Ii E_i / sum_i w_Ii m_i, with w the bilinear weights
    * of the prolongation; prolongation is bilinear (trilinear in 3D).
    *
-   * Every rank holds the whole of each coarse level: the level-1 particles
-   * are gathered from all ranks and sorted, so 1 and N ranks build the
-   * same levels. That is simple and partition independent, but the coarse
-   * work is not divided among the ranks.
+   * The levels are distributed: each coarse particle lives on one rank
+   * (the one that holds most of the mass it is made of), each coarse node
+   * is owned by one rank (the one whose particles give it most of its
+   * lumped mass) and seen as a ghost by the ranks whose particles or
+   * unknowns below refer to it. A level's vectors hold this rank's owned
+   * unknowns, numbered in the order of (grain, node) within each rank; the
+   * sums of vmult(), restriction and hold() are exchanged with the owners
+   * (Utilities::MPI::Partitioner). Owners are agreed on by gathering the
+   * keys of each level's particles and nodes on every rank, as the
+   * geometric multigrid's prolongation does; all other coarse work is
+   * divided among the ranks. 1 and N ranks build the same levels up to the
+   * order of the sums over the ranks (round-off).
    */
   template <int dim>
   class CoarseParticleLevels : public solvers::CoarseLevels
@@ -73,7 +87,7 @@ namespace gmpm
       double mu;
     };
 
-    /** Totals of one level's particles (for checks). */
+    /** Totals of one level's particles over all ranks (for checks). */
     struct Summary
     {
       unsigned int   n_particles = 0;
@@ -85,6 +99,9 @@ namespace gmpm
       double nodal_mass = 0;
       /** Cells of the level's grid along each direction. */
       std::array<unsigned int, dim> n_cells;
+      /** The most particles and owned unknowns of one rank. */
+      unsigned int max_particles_per_rank = 0;
+      unsigned int max_unknowns_per_rank  = 0;
     };
 
     /**
@@ -111,6 +128,7 @@ namespace gmpm
     unsigned int
     n_levels() const override;
 
+    /** This rank's unknowns of coarse level @p level. */
     unsigned int
     n_unknowns(const unsigned int level) const override;
 
@@ -122,7 +140,8 @@ namespace gmpm
     const std::vector<double> &
     diagonal(const unsigned int level) const override;
 
-    /** By 30 power iterations on D^-1 M^l from a fixed start vector. */
+    /** By 30 power iterations on D^-1 M^l from a start vector that depends
+     *  on the unknowns' (grain, node, component) order only. */
     double
     max_eigenvalue(const unsigned int level) const override;
 
@@ -136,22 +155,28 @@ namespace gmpm
                const std::vector<double> &coarse,
                std::vector<double>       &fine) const override;
 
-    /** The totals of coarse level @p level >= 1. */
+    /** The totals of coarse level @p level >= 1. Collective. */
     Summary
     summary(const unsigned int level) const;
 
     /**
-     * Position of coarse unknown @p i of level @p level in cells of the
-     * run's grid (node J of direction d at J 2^level), and its component.
+     * Position of this rank's unknown @p i of coarse level @p level in
+     * cells of the run's grid (node J of direction d at J 2^level), and
+     * its component.
      */
     std::pair<Point<dim>, unsigned int>
     location(const unsigned int level, const unsigned int i) const;
 
-    /** Whether hold() holds unknown @p i of coarse level @p level. */
+    /** Whether hold() holds this rank's unknown @p i of coarse level
+     *  @p level. */
     bool
     is_held(const unsigned int level, const unsigned int i) const;
 
   private:
+    /** A grain and a cell or node of a level's grid as one number,
+     *  ordered as (grain, index along direction 0, 1, ...). */
+    using Key = std::int64_t;
+
     /** A particle of a coarse level, positioned in cells of the run's
      *  grid. */
     struct Particle
@@ -163,8 +188,31 @@ namespace gmpm
       SymmetricTensor<2, dim> stress;
     };
 
+    /** The sums of Section 7's rules over the particles of one cell and
+     *  grain below (on one rank, or over all). */
+    struct Sums
+    {
+      double                  mass   = 0;
+      double                  volume = 0;
+      Tensor<1, dim>          first_moment;
+      SymmetricTensor<2, dim> volume_stress;
+
+      void
+      add(const Point<dim>              &x,
+          const double                   m,
+          const double                   V,
+          const SymmetricTensor<2, dim> &sigma)
+      {
+        mass += m;
+        volume += V;
+        first_moment += m * x;
+        volume_stress += V * sigma;
+      }
+    };
+
     /** The bilinear weights from a level to the unknowns of the level
-     *  below, in compressed rows (one row per unknown below). */
+     *  below on this rank, in compressed rows (one row per unknown below);
+     *  the columns are the level's local unknowns (owned and ghost). */
     struct Weights
     {
       std::vector<unsigned int> row_start;
@@ -181,40 +229,68 @@ namespace gmpm
       /** Cells of the run's grid per cell of this level, 2^l. */
       double scale;
       /** Cell edge lengths (m). */
-      Tensor<1, dim>        spacing;
+      Tensor<1, dim> spacing;
+      /** This rank's particles. */
       std::vector<Particle> particles;
-      /** Grain and lattice index of each node with mass; its unknowns are
-       *  dim consecutive entries from dim times its number. */
-      std::vector<std::pair<unsigned int, std::array<unsigned int, dim>>> nodes;
-      /** Per unknown: the lumped mass m_I, the diagonal of M^l, and the
-       *  factor of the mass-weighted restriction. */
-      std::vector<double> mass, diagonal, restriction_scale;
+      /** The keys of this rank's nodes, owned ones first; local unknown i
+       *  is component i % dim at node i / dim. */
+      std::vector<Key> nodes;
+      /** The owned unknowns and the ghosts this rank's particles and rows
+       *  below refer to. */
+      std::shared_ptr<const Utilities::MPI::Partitioner> partitioner;
+      /** Per owned unknown: the lumped mass m_I, the diagonal of M^l, the
+       *  factor of the mass-weighted restriction, and the start vector of
+       *  the power iteration. */
+      std::vector<double> mass, diagonal, restriction_scale, start;
       /** The estimate of lambda_max(D^-1 M^l). */
       double max_eigenvalue = 1;
-      /** Per particle: the first unknown of each cell node (-1: none) and
-       *  the shape gradients (1/m). */
+      /** Per particle: the first local unknown of each cell node (-1:
+       *  none) and the shape gradients (1/m). */
       std::vector<std::array<int, n_nodes>>            particle_unknowns;
       std::vector<std::array<Tensor<1, dim>, n_nodes>> particle_gradients;
       /** Prolongation from this level to the one below. */
       Weights to_finer;
-      /** Per unknown: whether hold() holds it. */
+      /** Per local unknown: whether hold() holds it. */
       std::vector<bool> held;
+      /** Scratch vectors over the local unknowns. */
+      mutable LinearAlgebra::distributed::Vector<double> in, out;
     };
 
-    /** Fill the nodes, masses, shape caches and diagonal of @p level from
-     *  its particles. */
-    void
-    discretize(Level &level) const;
+    /** The unknowns of the level below, as rows of the prolongation. */
+    struct Rows
+    {
+      std::vector<Key>          nodes;
+      std::vector<unsigned int> components;
+      std::vector<double>       mass;
+    };
 
-    /** The bilinear weights from @p coarse to the unknowns at @p nodes and
-     *  @p components of the level below. */
-    Weights
-    weights_to(const Level                                      &coarse,
-               const std::vector<unsigned int>                  &grains,
-               const std::vector<std::array<unsigned int, dim>> &nodes,
-               const std::vector<unsigned int> &components) const;
+    Key
+    key(const unsigned int                   grain,
+        const std::array<unsigned int, dim> &index) const;
+
+    std::pair<unsigned int, std::array<unsigned int, dim>>
+    unpack(Key k) const;
+
+    /** The particles of a level from each rank's @p sums per cell and
+     *  grain of the level below, on the rank that holds most of each
+     *  one's mass. Collective. */
+    std::vector<Particle>
+    particles_from(const std::map<Key, Sums> &sums) const;
+
+    /** Number the nodes of @p level with mass on any rank, fill its
+     *  masses, shape caches and diagonal from its particles, and its
+     *  prolongation to @p below. Collective. */
+    void
+    discretize(Level &level, const Rows &below) const;
+
+    /** The power iteration for lambda_max(D^-1 M^l). Collective. */
+    double
+    estimate_max_eigenvalue(const unsigned int l) const;
 
     std::array<bool, dim> periodic;
+    /** Nodes of the run's grid along a direction, plus one: the base of
+     *  Key. */
+    Key key_base;
     /** Per grain, its elasticity T. */
     std::vector<Elasticity> elasticity;
     double                  theta_dt;

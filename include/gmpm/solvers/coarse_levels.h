@@ -12,8 +12,9 @@ namespace gmpm
      * its V-cycle sees them. Level 0 is the unknowns of the nonlinear
      * system (distributed over the ranks); level l >= 1 has its own
      * unknowns on a grid of 2^l times the spacing and the operator M^l of
-     * Eq. (118). A coarse level's vectors hold all its unknowns on every
-     * rank.
+     * Eq. (118). Every level is distributed: its vectors hold this rank's
+     * owned unknowns, and vmult(), restrict_defect(), prolongate() and
+     * hold() are collective.
      */
     class CoarseLevels
     {
@@ -37,11 +38,12 @@ namespace gmpm
       virtual unsigned int
       n_levels() const = 0;
 
-      /** Unknowns of coarse level @p level >= 1. */
+      /** This rank's unknowns of coarse level @p level >= 1. */
       virtual unsigned int
       n_unknowns(const unsigned int level) const = 0;
 
-      /** @p My = M^l @p y on coarse level @p level, Eq. (118). */
+      /** @p My = M^l @p y on coarse level @p level, Eq. (118).
+       *  Collective. */
       virtual void
       vmult(const unsigned int         level,
             const std::vector<double> &y,
@@ -61,9 +63,8 @@ namespace gmpm
 
       /**
        * @p coarse = the mass-weighted restriction of the defect @p fine of
-       * level @p level - 1 to level @p level. For level 1, @p fine holds
-       * this rank's unknowns of the system and the result is summed over
-       * the ranks (collective).
+       * level @p level - 1 to level @p level (for level 1, @p fine holds
+       * this rank's unknowns of the system). Collective.
        */
       virtual void
       restrict_defect(const unsigned int         level,
@@ -73,7 +74,7 @@ namespace gmpm
       /**
        * @p fine += P @p coarse: bilinear (trilinear in 3D) prolongation
        * from level @p level to level @p level - 1 (for level 1, to this
-       * rank's unknowns of the system).
+       * rank's unknowns of the system). Collective.
        */
       virtual void
       prolongate(const unsigned int         level,
@@ -101,8 +102,8 @@ namespace gmpm
      * lambda_max(D^-1 M) near 3.1, where w = 0.67 diverges); then, if
      * there is a coarser level, the defect (117) s - M^l y restricted to
      * it, the V-cycle there, its correction prolonged and added, and with
-     * post_smoothing the sweeps again. Not collective: every rank runs the
-     * same cycle on its copy of the coarse levels.
+     * post_smoothing the sweeps again. Collective: each rank smooths its
+     * own unknowns of every level.
      */
     std::vector<double>
     coarse_vcycle(const CoarseLevels        &levels,
