@@ -25,7 +25,7 @@ debug_tests=(shape_functions_01 transfer_01 footprint_01 theta_residual_01
   shear_cell_01 plasticity_01 output_format_01 energy_attribution_01
   unused_material_01 implicit_rebuild_01 coarse_particles_01 coarse_particles_02
   gimp_shape_01 gimp_operators_01 implicit_contact_02 implicit_probed_jacobian_01
-  implicit_multigrid_04)
+  implicit_multigrid_04 driven_grain_01)
 debug="${GMPM_DEBUG_BUILD_DIR:-$top/build-debug}"
 mkdir -p "$debug"
 cmake -S "$top" -B "$debug" -DCMAKE_BUILD_TYPE=Debug > "$debug/cmake.log" \

@@ -11,7 +11,7 @@
 // with the exact LU).
 // Checked: the end is reached with every step converged (||F|| / F_scale
 // < 1e-6) and no halving, the grains have yielded (plastic dissipation >
-// 0) and the energy ledger of Eq. (85) closes to 2e-3 (measured 7.2e-4).
+// 0) and the energy ledger of Eq. (85) closes to 2e-3 (measured 8.2e-4).
 
 #include "run_scene.h"
 #include "scenes.h"

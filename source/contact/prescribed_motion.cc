@@ -157,6 +157,20 @@ namespace gmpm
   }
 
 
+  template <int dim>
+  void
+  PrescribedMotion<dim>::impose_velocity(
+    const unsigned int                          grain,
+    const GrainField<dim>                      &field,
+    LinearAlgebra::distributed::Vector<double> &velocity) const
+  {
+    const auto &m = field.mass();
+    for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
+      velocity.local_element(i) =
+        m.local_element(i) > 0 ? velocities[grain][i % dim] : 0.;
+  }
+
+
   template class PrescribedMotion<2>;
   template class PrescribedMotion<3>;
 } // namespace gmpm

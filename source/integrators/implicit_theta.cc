@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -103,8 +104,26 @@ namespace gmpm
     TimerOutput::Scope t(context.timer, "implicit commit");
     // The converged attempt's residual: same dt and unknowns.
     StepReport report = residual->commit(x);
+    // A driven grain is a rigid body: its points move with v(t^n+theta),
+    // the velocity the contact saw, and end the step at v(t^n+1). (The v^1
+    // of Eq. (41), (v^theta - (1 - theta) v^0) / theta, would turn a jump of
+    // v(t) within a step, a piston started at once, into an oscillation
+    // about v(t) that theta = 1/2 never damps.)
+    std::vector<std::optional<Tensor<1, dim>>> rigid_velocity(grains.size());
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      if (context.prescribed_motion.is_driven(g))
+        rigid_velocity[g] = context.prescribed_motion.velocity(g);
+    context.prescribed_motion.set_time(time + dt);
+    for (unsigned int g = 0; g < grains.size(); ++g)
+      if (rigid_velocity[g])
+        {
+          context.prescribed_motion.impose_velocity(g,
+                                                    *grains[g],
+                                                    grains[g]->new_velocity());
+          grains[g]->distribute(grains[g]->new_velocity());
+        }
     const typename ParticleGridTransfer<dim>::TransferEnergy energy =
-      context.transfer.grid_to_particles(dt, theta, grains);
+      context.transfer.grid_to_particles(dt, theta, grains, rigid_velocity);
     // Eq. (85): the theta - 1/2 term, kinetic and strain parts.
     report.theta_dissipation =
       (theta - 0.5) * (energy.grid_velocity_change + report.theta_dissipation);

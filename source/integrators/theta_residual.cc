@@ -125,13 +125,7 @@ namespace gmpm
         auto &v = grains[g]->new_velocity();
         v       = 0;
         if (context.prescribed_motion.is_driven(g))
-          {
-            const auto           &m = grains[g]->mass();
-            const Tensor<1, dim> &u = context.prescribed_motion.velocity(g);
-            for (unsigned int i = 0; i < m.locally_owned_size(); ++i)
-              if (m.local_element(i) > 0)
-                v.local_element(i) = u[i % dim];
-          }
+          context.prescribed_motion.impose_velocity(g, *grains[g], v);
       }
     for (unsigned int j = 0; j < unknowns.size(); ++j)
       grains[unknowns[j].grain]->new_velocity().local_element(unknowns[j].dof) =

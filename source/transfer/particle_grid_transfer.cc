@@ -615,9 +615,11 @@ namespace gmpm
 
   template <int dim>
   typename ParticleGridTransfer<dim>::TransferEnergy
-  ParticleGridTransfer<dim>::grid_to_particles(const double  dt,
-                                               const double  theta,
-                                               const Grains &grains)
+  ParticleGridTransfer<dim>::grid_to_particles(
+    const double                                      dt,
+    const double                                      theta,
+    const Grains                                     &grains,
+    const std::vector<std::optional<Tensor<1, dim>>> &rigid_velocity)
   {
     using PP = PointProperties<dim>;
     std::vector<const double *> v0(grains.size()), v1(grains.size());
@@ -651,6 +653,8 @@ namespace gmpm
                 x_velocity[d] += c.shape_value[k] * v_i;
                 nodal_dv_square += c.shape_value[k] * dv_i * dv_i;
               }
+          if (!rigid_velocity.empty() && rigid_velocity[c.grain])
+            x_velocity = *rigid_velocity[c.grain];
           if (!std::isfinite(dv.norm_square() + x_velocity.norm_square()) &&
               failure.empty())
             {

@@ -82,6 +82,13 @@ namespace gmpm
            const GrainField<dim>                      &field,
            LinearAlgebra::distributed::Vector<double> &momentum) const;
 
+    /** Set the owned entries of @p velocity of driven @p grain to v(t)
+     *  where it has mass, and to zero elsewhere. */
+    void
+    impose_velocity(const unsigned int                          grain,
+                    const GrainField<dim>                      &field,
+                    LinearAlgebra::distributed::Vector<double> &velocity) const;
+
   private:
     /** Time of the last set_time(). */
     double                                          time = 0;

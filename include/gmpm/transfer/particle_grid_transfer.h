@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace gmpm
@@ -171,14 +172,19 @@ namespace gmpm
      * Eqs. (42)-(43) with the grid velocities v^0 (velocity()) and v^1
      * (new_velocity()): v_p += sum_i s_ip (v_i^1 - v_i^0) and
      * x_p += dt sum_i s_ip v_i^theta, v^theta = theta v^1 + (1 - theta)
-     * v^0; then the points are sorted into cells. A non-finite velocity or
-     * a point that would cross a wall stops the run on every rank (before
-     * any point moves), naming the grain and the location.
+     * v^0, or x_p += dt u for the points of a grain g whose
+     * @p rigid_velocity[g] holds a velocity u (a driven grain's prescribed
+     * velocity over the step; @p rigid_velocity empty: none); then the
+     * points are sorted into cells. A non-finite velocity or a point that
+     * would cross a wall stops the run on every rank (before any point
+     * moves), naming the grain and the location.
      */
     TransferEnergy
-    grid_to_particles(const double  dt,
-                      const double  theta,
-                      const Grains &grains);
+    grid_to_particles(
+      const double                                      dt,
+      const double                                      theta,
+      const Grains                                     &grains,
+      const std::vector<std::optional<Tensor<1, dim>>> &rigid_velocity = {});
 
 
     /**
