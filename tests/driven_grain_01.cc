@@ -12,6 +12,12 @@
 // - its centre of mass moves by dt v(t^n + theta dt) in every step, the
 //   velocity the contact with the box saw, to 1e-12 of the piston's
 //   thickness;
+// - the energy ledger of Eq. (85) closes: |energy_balance| < 5e-3 in
+//   every step (measured 4.4e-3, 3.7e-3, 3.4e-3 at theta = 1/2, 0.6, 1:
+//   the piston's impact on the box). The piston's kinetic energy change is
+//   its driver's work (driven_grain_work) and has no theta term; booked
+//   as theta dissipation too, it left 6.8e-2 and 4.8e-1 unaccounted at
+//   theta = 0.6 and 1;
 // - every step converges.
 // Measured: velocity error 0, displacement error 1.3e-18 m (the piston's
 // points all carry the same velocity); the old extrapolation missed v(t)
@@ -106,10 +112,17 @@ end
                "thickness: "
             << check(rows == 11 && displacement_error < 1e-12 * thickness)
             << std::endl;
+    double max_balance = 0;
+    for (unsigned int r = 1; r < statistics.size(); ++r)
+      max_balance =
+        std::max(max_balance, std::abs(statistics.at(r, "energy_balance")));
+    deallog << "  |energy_balance| < 5e-3 in every step: "
+            << check(statistics.size() == 11 && max_balance < 5e-3)
+            << std::endl;
     if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       std::cerr << "theta = " << theta << ": velocity error " << velocity_error
-                << " m/s, displacement error " << displacement_error << " m"
-                << std::endl;
+                << " m/s, displacement error " << displacement_error
+                << " m, max |energy_balance| " << max_balance << std::endl;
     deallog << "  every step converged: "
             << check(all_steps_converged(statistics, 1e-6)) << std::endl;
   }

@@ -63,7 +63,8 @@ namespace gmpm
     s.declare("theta_dissipation",
               energy,
               "energy removed by the theta - 1/2 term of Eq. (85) so far, "
-              ">= 0; zero for the explicit scheme");
+              ">= 0, on the grains that are not driven; zero for the "
+              "explicit scheme");
     s.declare("lumped_mass_dissipation",
               energy,
               "energy removed by the lumped mass matrix so far, minus Eq. "

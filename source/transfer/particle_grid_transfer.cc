@@ -653,7 +653,9 @@ namespace gmpm
                 x_velocity[d] += c.shape_value[k] * v_i;
                 nodal_dv_square += c.shape_value[k] * dv_i * dv_i;
               }
-          if (!rigid_velocity.empty() && rigid_velocity[c.grain])
+          const bool rigid =
+            !rigid_velocity.empty() && rigid_velocity[c.grain].has_value();
+          if (rigid)
             x_velocity = *rigid_velocity[c.grain];
           if (!std::isfinite(dv.norm_square() + x_velocity.norm_square()) &&
               failure.empty())
@@ -685,7 +687,10 @@ namespace gmpm
               failure = where.str();
             }
           const double m_p = c.properties[PP::mass];
-          energy.grid_velocity_change += m_p * nodal_dv_square;
+          // A rigid grain's kinetic energy change is its driver's work
+          // (driven_grain_work), with no theta term of Eq. (85).
+          if (!rigid)
+            energy.grid_velocity_change += m_p * nodal_dv_square;
           // Eq. (84), with the sign that makes it a dissipated energy.
           energy.lumped_mass_decrement +=
             0.5 * m_p * (nodal_dv_square - dv.norm_square());

@@ -158,7 +158,8 @@ namespace gmpm
     /** What grid_to_particles() measured for Eq. (85), on this rank. */
     struct TransferEnergy
     {
-      /** sum_p m_p sum_i s_ip |v_i^1 - v_i^0|^2 = sum_i m_i |dv_i|^2. */
+      /** sum_p m_p sum_i s_ip |v_i^1 - v_i^0|^2 = sum_i m_i |dv_i|^2 over
+       *  the points of the grains that are not rigid. */
       double grid_velocity_change = 0;
       /** -L of Eq. (84): the lumped-mass decrement, >= 0. */
       double lumped_mass_decrement = 0;
