@@ -32,9 +32,10 @@ def main():
     parser.add_argument("--scene", default="prm/settling_block_implicit.prm")
     parser.add_argument("--set", action="append", default=[])
     args = parser.parse_args()
-    executables = {"A": args.gmpm or build_gmpm()}
+    # The runs start in a temporary directory: absolute paths.
+    executables = {"A": os.path.abspath(args.gmpm) if args.gmpm else build_gmpm()}
     if args.vs:
-        executables["B"] = args.vs
+        executables["B"] = os.path.abspath(args.vs)
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     settings = ["Implicit solver/Preconditioner=multilevel",
