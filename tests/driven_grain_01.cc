@@ -46,25 +46,7 @@ namespace
   {
     const std::string name = "driven_grain_01_" + theta;
     write_file(name + ".prm",
-               elastic_material("grain", "1e5") + R"(
-subsection Geometry
-  set Upper corner = 1, 0.5
-  set Number of cells = 40, 20
-end
-subsection Grains
-  set Number of grains = 2
-  subsection Grain 1
-    set Shape = box
-    set Lower corner = 0.25, 0
-    set Upper corner = 0.75, 0.25
-  end
-  subsection Grain 2
-    set Shape = box
-    set Lower corner = 0.25, 0.25
-    set Upper corner = 0.75, 0.3
-    set Prescribed velocity = 0; -0.2*min(t/2e-3, 1)
-  end
-end
+               piston_on_box_scene("2e-3") + R"(
 subsection Time integration
   set Integrator        = implicit
   set End time          = 0.05
@@ -75,9 +57,6 @@ subsection Implicit solver
   set Theta                   = )" +
                  theta + R"(
   set Characteristic velocity = 0.2
-end
-subsection Boundary
-  set Bottom = wall
 end
 )" + output_section(name, "  set Write grain statistics = true\n"));
     run_to_end(name + ".prm");

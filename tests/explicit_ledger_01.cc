@@ -194,30 +194,9 @@ end
 
   closure("incline", box_on_floor("0.1", "  set Gravity = 4.9, -8.5\n", "0.3"));
 
-  closure("piston", elastic_material("grain", "1e5") + R"(
-subsection Geometry
-  set Upper corner = 1, 0.5
-  set Number of cells = 40, 20
-end
-subsection Grains
-  set Number of grains = 2
-  subsection Grain 1
-    set Shape = box
-    set Lower corner = 0.25, 0
-    set Upper corner = 0.75, 0.25
-  end
-  subsection Grain 2
-    set Shape = box
-    set Lower corner = 0.25, 0.25
-    set Upper corner = 0.75, 0.3
-    set Prescribed velocity = 0; -0.2*min(t/0.02, 1)
-  end
-end
+  closure("piston", piston_on_box_scene("0.02") + R"(
 subsection Time integration
   set End time = 0.05
-end
-subsection Boundary
-  set Bottom = wall
 end
 )");
 

@@ -65,6 +65,42 @@ end
 
 
 /**
+ * An elastic box (E = 1e5 Pa, 1000 kg/m^3) of 0.5 x 0.25 m on the floor
+ * (a wall) of a 1 x 0.5 m domain of 40 x 20 cells, under a rigid piston of
+ * 0.5 x 0.05 m driven down at 0.2 min(t / @p ramp, 1) m/s (@p ramp in s);
+ * no "Time integration" subsection.
+ */
+inline std::string
+piston_on_box_scene(const std::string &ramp)
+{
+  return elastic_material("grain", "1e5") + R"(
+subsection Geometry
+  set Upper corner = 1, 0.5
+  set Number of cells = 40, 20
+end
+subsection Grains
+  set Number of grains = 2
+  subsection Grain 1
+    set Shape = box
+    set Lower corner = 0.25, 0
+    set Upper corner = 0.75, 0.25
+  end
+  subsection Grain 2
+    set Shape = box
+    set Lower corner = 0.25, 0.25
+    set Upper corner = 0.75, 0.3
+    set Prescribed velocity = 0; -0.2*min(t/)" +
+         ramp + R"(, 1)
+  end
+end
+subsection Boundary
+  set Bottom = wall
+end
+)";
+}
+
+
+/**
  * A "Materials" subsection with the photoelastic disks of Section 8.4,
  * "photoelastic": 1900 kg/m^3, bulk modulus 4.786 GPa, shear modulus
  * 2.893 GPa.
