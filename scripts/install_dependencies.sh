@@ -5,7 +5,7 @@
 # needs may be given as arguments (e.g. linux-perf).
 set -euo pipefail
 
-packages=(libdeal.ii-dev numdiff cmake g++ make ccache python3 python3-numpy
+packages=(libdeal.ii-dev numdiff cmake g++ make ninja-build ccache python3 python3-numpy
   python3-matplotlib "$@")
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,7 @@
 // keeps every point: the point speed limits the time step. Sizes that
 // would exhaust the memory (item 8) are refused before anything is
 // allocated.
+//@ label debug
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>

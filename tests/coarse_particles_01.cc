@@ -17,6 +17,7 @@
 //   the same as on one, and the levels are distributed: on level 1 no
 //   rank holds more than 60 % of the particles or owns more than 60 % of
 //   the unknowns (printed: the largest shares).
+//@ label debug
 
 #include <gmpm/multilevel/coarse_particle_levels.h>
 

@@ -18,6 +18,7 @@
 // - weighted Jacobi on level 1 alone converges far more slowly (0.82 in
 //   2D, 0.94 in 3D): the coarse levels do the work.
 // The factors are printed to two digits.
+//@ label debug
 
 #include <gmpm/multilevel/coarse_particle_levels.h>
 

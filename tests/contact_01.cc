@@ -4,6 +4,7 @@
 // disks separate and move apart afterwards. Without volume weighting the
 // normal correction does no work, Eq. (79), to round-off; with it the
 // correction only dissipates (work <= 0 when V_f <= 1).
+//@ label debug
 
 #include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>

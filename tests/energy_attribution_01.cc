@@ -10,6 +10,7 @@
 // - the part no term accounts for is -0.25 - (0.22 + 1e-7 - 0.5)/2
 //   = -0.11 (and the printed value is parsed back to check it);
 // - a scene without energy (E_s = 0) says so instead of dividing by zero.
+//@ label debug
 
 #include <gmpm/diagnostics/energy_ledger.h>
 

@@ -9,6 +9,7 @@
 // nodal mass equals the particle mass to round-off. Checked for a disk and
 // a box, then again after the disk has moved up across the periodic top
 // side and a rebuild; the same on one and two ranks.
+//@ label debug
 
 #include <gmpm/fields/grain_field.h>
 #include <gmpm/fields/grid_nodes.h>

@@ -3,6 +3,7 @@
 // total energy and momentum are constant to round-off. 2D and 3D. Then a
 // box in free fall under gravity: every point's velocity is v0 + g t to
 // round-off and the stress stays zero.
+//@ label debug
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>

@@ -16,6 +16,7 @@
 //   between the grid's levels, as for linear shape functions) reduces the
 //   residual of J y = b by a factor below 0.35 per cycle as a stand-alone
 //   solver.
+//@ label debug
 
 #include <gmpm/solvers/multigrid.h>
 

@@ -6,6 +6,7 @@
 // the cell) and where it crosses a cell face (the same nodes seen from the
 // next cell), and equal to the linear functions away from the faces'
 // neighbourhood (2D and 3D).
+//@ label debug
 
 #include <gmpm/transfer/gimp_shape.h>
 #include <gmpm/transfer/q1_shape.h>

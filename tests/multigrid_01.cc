@@ -20,6 +20,7 @@
 //   = incomplete LU): factor below 0.05 on one rank (measured 0.037-0.041),
 //   below 0.25 on two (0.20-0.21: each rank factors its own rows), and not
 //   growing from 32^2 to 128^2 cells.
+//@ label debug
 
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/solvers/incomplete_lu.h>

@@ -26,6 +26,7 @@
 //   corrections: J = M - C (M - J_u). It equals J r of GMRES to the
 //   finite-difference truncation on both scenes (bound 1e-5), and its
 //   V-cycle converges as the coupled one's (bound 0.3).
+//@ label debug
 
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/solvers/multigrid.h>

@@ -10,6 +10,7 @@
 // - The XDMF record lists one entry per frame with its time.
 // - Resumed from a checkpoint at half time, the run writes the same XDMF
 //   record and the same last frame (the points' datasets are identical).
+//@ label debug
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/particles/point_properties.h>

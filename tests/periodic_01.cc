@@ -5,6 +5,7 @@
 // every point keeps the flight velocity (a rigid translation deforms
 // nothing, also where the grid fields wrap), and at the end the disk is
 // whole again at its start position moved by v t minus one domain length.
+//@ label debug
 
 #include <gmpm/diagnostics/grain_motion.h>
 #include <gmpm/parameters/run_parameters.h>

@@ -12,6 +12,7 @@
 // cross it start inside, so the total agrees within 1e-3; and the stress work
 // sum sigma^(1/2) : de equals the stored energy plus the plastic work.
 // The update is side-effect free: same inputs, same bits, state unchanged.
+//@ label debug
 
 #include <gmpm/materials/linear_elastic.h>
 #include <gmpm/materials/von_mises_plasticity.h>

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "statistics_table.h"
 #include "tests.h"
 
 /**
@@ -58,64 +57,6 @@ subsection Materials
     set Young's modulus = )" +
          youngs_modulus + R"(
     set Poisson's ratio = 0.3
-  end
-end
-)";
-}
-
-
-/**
- * An elastic box (E = 1e5 Pa, 1000 kg/m^3) of 0.5 x 0.25 m on the floor
- * (a wall) of a 1 x 0.5 m domain of 40 x 20 cells, under a rigid piston of
- * 0.5 x 0.05 m driven down at 0.2 min(t / @p ramp, 1) m/s (@p ramp in s);
- * no "Time integration" subsection.
- */
-inline std::string
-piston_on_box_scene(const std::string &ramp)
-{
-  return elastic_material("grain", "1e5") + R"(
-subsection Geometry
-  set Upper corner = 1, 0.5
-  set Number of cells = 40, 20
-end
-subsection Grains
-  set Number of grains = 2
-  subsection Grain 1
-    set Shape = box
-    set Lower corner = 0.25, 0
-    set Upper corner = 0.75, 0.25
-  end
-  subsection Grain 2
-    set Shape = box
-    set Lower corner = 0.25, 0.25
-    set Upper corner = 0.75, 0.3
-    set Prescribed velocity = 0; -0.2*min(t/)" +
-         ramp + R"(, 1)
-  end
-end
-subsection Boundary
-  set Bottom = wall
-end
-)";
-}
-
-
-/**
- * A "Materials" subsection with the photoelastic disks of Section 8.4,
- * "photoelastic": 1900 kg/m^3, bulk modulus 4.786 GPa, shear modulus
- * 2.893 GPa.
- */
-inline std::string
-photoelastic_material()
-{
-  return R"(
-subsection Materials
-  subsection Material 1
-    set Name              = photoelastic
-    set Density           = 1900
-    set Elastic constants = bulk and shear
-    set Bulk modulus      = 4.786e9
-    set Shear modulus     = 2.893e9
   end
 end
 )";
@@ -201,30 +142,6 @@ end
 }
 
 /**
- * The rebounding grain with the implicit solver of Table III but the
- * weighted Jacobi preconditioner, and the extra entries
- * @p implicit_solver in that subsection (they replace the scene's).
- */
-inline void
-write_implicit_rebounding_grain(const std::string &name,
-                                const std::string &directory,
-                                const std::string &time_integration,
-                                const std::string &implicit_solver,
-                                const std::string &material = "")
-{
-  write_rebounding_grain(
-    name,
-    directory,
-    "  set Integrator = implicit\n" + time_integration,
-    "subsection Implicit solver\n" +
-      merged_entries("  set Characteristic velocity = 100\n"
-                     "  set Preconditioner = weighted Jacobi\n",
-                     implicit_solver) +
-      "\nend",
-    material);
-}
-
-/**
  * Write an elastic block (1 m x 1 m, E = 10 MPa, nu = 0.3, rho = 1000
  * kg/m^3, 8 x 8 cells of 0.125 m, 4 points per cell) resting on the bottom
  * wall of a 1.5 m x 1.25 m box, released at rest under gravity g = -0.1
@@ -284,102 +201,6 @@ subsection Output
 end
 )");
 }
-
-/**
- * An elastic box (0.5 m x 0.5 m, E = 1 MPa, nu = 0.3, rho = 1000 kg/m^3,
- * cells of 0.025 m, 2 x 2 points per cell) resting on the bottom wall of a
- * 1 m x 0.75 m box, released at rest under gravity 9.81 m/s^2 tilted by
- * atan(@p tan_alpha) (an incline along +x), wall friction @p mu, for 1 s;
- * with @p stack two boxes of 0.5 m x 0.25 m, one on the other. Written to
- * @p name + ".prm", output to @p name, grain statistics on; @p extra are
- * further entries of "Time integration", @p output_extra of "Output".
- */
-inline void
-write_resting_box(const std::string &name,
-                  const std::string &integrator,
-                  const double       tan_alpha,
-                  const double       mu,
-                  const bool         stack,
-                  const std::string &extra        = "",
-                  const std::string &output_extra = "")
-{
-  const double      g      = 9.81;
-  const double      alpha  = std::atan(tan_alpha);
-  const std::string box    = R"(
-    set Shape = box
-    set Material = box)";
-  const std::string grains = stack ? R"(
-  set Number of grains = 2
-  subsection Grain 1)" + box +
-                                       R"(
-    set Lower corner = 0.25, 0
-    set Upper corner = 0.75, 0.25
-  end
-  subsection Grain 2)" + box + R"(
-    set Lower corner = 0.25, 0.25
-    set Upper corner = 0.75, 0.5
-  end)" :
-                                     R"(
-  subsection Grain 1)" + box +
-                                       R"(
-    set Lower corner = 0.25, 0
-    set Upper corner = 0.75, 0.5
-  end)";
-  write_file(name + ".prm",
-             R"(
-subsection Geometry
-  set Upper corner = 1.0, 0.75
-  set Number of cells = 40, 30
-end
-)" + elastic_material("box", "1e6") +
-               R"(
-subsection Grains
-  set Points per cell = 2)" +
-               grains + R"(
-end
-subsection Time integration
-  set Integrator = )" +
-               integrator + R"(
-  set End time = 1
-  set Gravity = )" +
-               std::to_string(g * std::sin(alpha)) + ", " +
-               std::to_string(-g * std::cos(alpha)) + "\n" + extra + R"(
-end
-subsection Implicit solver
-  set Characteristic velocity = 0.01
-  set Maximum time step factor = 10
-  set Maximum Newton iterations = 10
-  set Maximum linear iterations = 10
-end
-subsection Boundary
-  set Bottom = wall
-  set Wall friction coefficient = )" +
-               std::to_string(mu) + R"(
-end
-)" +
-               output_section(name,
-                              "  set Write grain statistics = true\n" +
-                                output_extra));
-}
-
-/**
- * Wall impacts in the statistics @p table: runs of rows with wall nodes
- * corrected.
- */
-inline unsigned int
-wall_impacts(const StatisticsTable &table)
-{
-  unsigned int impacts  = 0;
-  bool         touching = false;
-  for (const double wall_nodes : table.column("wall_nodes"))
-    {
-      const bool now = wall_nodes > 0;
-      impacts += (now && !touching);
-      touching = now;
-    }
-  return impacts;
-}
-
 
 /**
  * A soft block (E = 10 MPa, 1 m x 1 m) under a plate 1000 x stiffer (1 m x
@@ -496,63 +317,5 @@ end
 )";
 }
 
-
-/**
- * Whether the statistics @p table has a step and every step ended with
- * ||F|| / F_scale < @p tol (the first row is the initial state).
- */
-inline bool
-all_steps_converged(const StatisticsTable &table, const double tol)
-{
-  if (table.size() < 2)
-    return false;
-  for (unsigned int r = 1; r < table.size(); ++r)
-    if (!(table.at(r, "nonlinear_residual") < tol))
-      return false;
-  return true;
-}
-
-
-/** The end state of an implicit run as its statistics give it. */
-struct EndState
-{
-  /** Whether every step converged below the tolerance asked for. */
-  bool         converged = false;
-  unsigned int steps     = 0;
-  double       momentum = 0, kinetic = 0, strain = 0;
-};
-
-/**
- * The end state in the statistics of the run in @p directory: the
- * momentum component @p momentum_column, the kinetic and the strain
- * energy; converged if all_steps_converged() to @p tol.
- */
-inline EndState
-end_state(const std::string &directory,
-          const std::string &momentum_column,
-          const double       tol)
-{
-  const StatisticsTable statistics(directory + "/statistics.csv");
-  EndState              state;
-  state.converged = all_steps_converged(statistics, tol);
-  state.steps     = statistics.size() - 1;
-  state.momentum  = statistics.back(momentum_column);
-  state.kinetic   = statistics.back("particle_kinetic_energy");
-  state.strain    = statistics.back("strain_energy");
-  return state;
-}
-
-/** The largest relative difference of the end state @p a from that of
- *  @p reference. */
-inline double
-end_state_difference(const EndState &a, const EndState &reference)
-{
-  const auto relative = [](const double x, const double y) {
-    return std::abs(x - y) / std::abs(y);
-  };
-  return std::max({relative(a.momentum, reference.momentum),
-                   relative(a.kinetic, reference.kinetic),
-                   relative(a.strain, reference.strain)});
-}
 
 #endif

@@ -1,5 +1,6 @@
 // Q1 shape functions at random reference points: partition of unity,
 // sum of gradients zero, and equality with deal.II's FE_Q(1) (2D and 3D).
+//@ label debug
 
 #include <gmpm/transfer/q1_shape.h>
 

@@ -1,8 +1,8 @@
 // Stress diagnostics of material points (Sections 8.4-8.5):
 // - for sigma = [[a, t], [t, b]] with sigma_zz tracked by the plastic model,
 //   the in-plane principal stresses are (a + b)/2 +- sqrt(((a - b)/2)^2 +
-//   t^2) (in 3D those of the x-y plane), the von Mises stress is sqrt(3/2) |dev sigma| of the 3D stress;
-//   the elastic model's sigma_zz is lambda tr(e);
+//   t^2) (in 3D those of the x-y plane), the von Mises stress is sqrt(3/2) |dev
+//   sigma| of the 3D stress; the elastic model's sigma_zz is lambda tr(e);
 // - the fringe value (126) is cos(2 pi f_no d / d_max): 1 at d = 0 and at
 //   d = d_max / f_no, -1 at half that;
 // - the volume-weighted histogram (Fig. 15): its area fractions sum to 1,
@@ -11,6 +11,7 @@
 //   accumulate to the frame-count-weighted result; the written CSV table
 //   (header lower_Pa,upper_Pa,area_fraction) reads back the same
 //   fractions, and its summary file the same mean.
+//@ label debug
 
 #include <gmpm/diagnostics/stress_diagnostics.h>
 #include <gmpm/materials/linear_elastic.h>

@@ -8,6 +8,7 @@
 //   impact stresses the grain (max sigma_1 - sigma_2 > 0 at the end).
 // - Without them, none of those columns and no histogram file.
 // - Every other column is the same in both runs, to the last digit.
+//@ label debug
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>
@@ -92,8 +93,9 @@ main(int argc, char **argv)
   deallog << "with: stress columns " << check(all_columns)
           << ", histogram files " << histogram_files("with")
           << " (5 frames + accumulated), max sigma_1 - sigma_2 at the end "
-          << with.back("max_stress_difference") / 1e6 << " MPa: "
-          << check(with.back("max_stress_difference") > 0) << std::endl;
+          << with.back("max_stress_difference") / 1e6
+          << " MPa: " << check(with.back("max_stress_difference") > 0)
+          << std::endl;
   deallog << "without: no stress column " << check(no_columns)
           << ", histogram files " << histogram_files("without") << std::endl;
 

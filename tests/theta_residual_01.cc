@@ -9,6 +9,7 @@
 //   the diagonal found with one unit vector per unknown; they differ only
 //   by the finite-difference truncation of the mildly nonlinear volume
 //   update (39), bounded here by 1e-6 of the largest entry.
+//@ label debug
 
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/particles/point_properties.h>

@@ -11,6 +11,7 @@
 //   v^1 and the same ledgers, bit for bit, on every rank (the commit's
 //   choice is collective). The velocities x are perturbed by the local
 //   index of each unknown, so 1 and 2 ranks commit different states.
+//@ label debug
 
 #include <gmpm/integrators/theta_residual.h>
 #include <gmpm/solvers/nonlinear_system.h>

@@ -9,6 +9,7 @@
 // column of cells moved to within a third of their half-width of it, so
 // that their domains reach beyond the last node and the shape functions
 // left are renormalised.
+//@ label debug
 
 #include <gmpm/diagnostics/energy.h>
 #include <gmpm/fields/grain_field.h>

@@ -8,6 +8,7 @@
 // - The rebounding grain of Section 8.3 to 0.1 us with that stiff material
 //   declared but unused runs exactly as without it: the same steps and
 //   every statistics column equal in every row.
+//@ label debug
 
 #include <gmpm/materials/linear_elastic.h>
 #include <gmpm/materials/von_mises_plasticity.h>
@@ -71,21 +72,21 @@ main(int argc, char **argv)
     std::make_unique<gmpm::LinearElastic<2>>(11.36e9, 7.48e9, 1900.));
   materials.push_back(std::make_unique<gmpm::VonMisesPlasticity<2>>(
     11.36e12, 7.48e12, 1900., 3e8, 0., 0.));
-  const double c = std::sqrt((11.36e9 + 4. / 3. * 7.48e9) / 1900.);
-  const double c_hmx = gmpm::max_wave_speed(materials, {0, 0});
+  const double c      = std::sqrt((11.36e9 + 4. / 3. * 7.48e9) / 1900.);
+  const double c_hmx  = gmpm::max_wave_speed(materials, {0, 0});
   const double c_both = gmpm::max_wave_speed(materials, {0, 1});
   deallog << "HMX grains: c = " << c_hmx << " m/s (analytic " << c
           << "): " << check(std::abs(c_hmx / c - 1) < 1e-14)
-          << ", state variables "
-          << gmpm::n_state_variables(materials, {0, 0}) << std::endl;
+          << ", state variables " << gmpm::n_state_variables(materials, {0, 0})
+          << std::endl;
   deallog << "a grain of each: c / c_HMX = " << c_both / c_hmx << ": "
           << check(std::abs(c_both / c_hmx - std::sqrt(1000.)) < 1e-12)
-          << ", state variables "
-          << gmpm::n_state_variables(materials, {0, 1}) << std::endl;
+          << ", state variables " << gmpm::n_state_variables(materials, {0, 1})
+          << std::endl;
 
   const StatisticsTable plain    = run(false);
   const StatisticsTable declared = run(true);
-  bool same = plain.size() == declared.size() &&
+  bool                  same     = plain.size() == declared.size() &&
               plain.column_names() == declared.column_names();
   for (const std::string &column : plain.column_names())
     same = same && plain.column(column) == declared.column(column);

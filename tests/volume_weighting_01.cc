@@ -11,6 +11,7 @@
 // V_f in (0, 1] and some are below 1; with tau_V > 0 they are
 // V_f s / ((1 - V_f) tau_V + V_f s) to round-off, V_f itself at s = tau_V;
 // every correction conserves momentum at the node to round-off.
+//@ label debug
 
 #include <gmpm/contact/grain_contact.h>
 
