@@ -20,6 +20,15 @@ endif()
 
 project(gmpm CXX)
 
+# Debian's deal.II carries its package's -g in DEAL_II_CXX_FLAGS, for
+# every build type. A Release build without it makes the same code,
+# compiles in 0.73 of the time and gives a library a tenth of the size;
+# Debug keeps its -ggdb.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  string(REGEX REPLACE "(^| )-g( |$)" " " DEAL_II_CXX_FLAGS
+    "${DEAL_II_CXX_FLAGS}")
+endif()
+
 # A memory-checked build: cmake -DGMPM_SANITIZE=ON (AddressSanitizer and
 # UndefinedBehaviorSanitizer on gmpm's code, the executable and the tests).
 option(GMPM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
