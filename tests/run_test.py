@@ -55,6 +55,16 @@ def main():
 
     if (args.program is None) == (args.prm is None or args.gmpm is None):
         parser.error("give either --program or --gmpm and --prm")
+    # The program runs in the test's directory: paths given relative to
+    # the caller's.
+    for key in ("program", "gmpm", "prm", "expected", "directory"):
+        value = getattr(args, key)
+        if value is not None:
+            setattr(args, key, os.path.abspath(value))
+    for key in ("program", "gmpm", "prm"):
+        value = getattr(args, key)
+        if value is not None and not os.path.isfile(value):
+            parser.error("--%s: no file <%s>" % (key, value))
     os.environ.update(
         LC_ALL="C", OMPI_MCA_rmaps_base_oversubscribe="1",
         GMPM_SOURCE_DIR=os.path.dirname(os.path.dirname(
