@@ -15,7 +15,6 @@
 //   momentum of 1e-16). The sums of another number of ranks round
 //   differently, and Newton and GMRES carry that into the iterates: the
 //   implicit runs differ by up to 1.5e-10 (mean_stress_xy of a grain).
-//@ label slow
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/simulator.h>

@@ -14,7 +14,6 @@
 // - A fresh run into the directory of a longer earlier run leaves neither
 //   its stale frames nor its checkpoints; an output directory that is a
 //   file is refused before anything is written.
-//@ label slow
 
 #include <gmpm/parameters/run_parameters.h>
 #include <gmpm/simulator/interruption.h>
